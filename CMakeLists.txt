@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.22)
+project(grasp VERSION 0.1.0 LANGUAGES CXX)
+
+# GRASP: geometric assembly sequence planning (R. H. Wilson, Stanford 1992).
+# See ../shared/DESIGN.md (architecture) and docs/ for the conventions chosen here.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GRASP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(GRASP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(GRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GRASP_WERROR "Treat warnings as errors (the project's own CI)" OFF)
+
+find_program(GRASP_CCACHE ccache)
+if(GRASP_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${GRASP_CCACHE})
+endif()
+
+# Results must be identical byte for byte on any machine: no fused multiply-add contraction.
+add_compile_options(-ffp-contract=off)
+
+add_library(grasp_warnings INTERFACE)
+target_compile_options(grasp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
+                       -Wno-deprecated-declarations $<$<BOOL:${GRASP_WERROR}>:-Werror>)
+
+if(GRASP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCASCADE REQUIRED)
+find_package(assimp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(src)
+add_subdirectory(apps/grasp)
+
+if(GRASP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(GRASP_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,10 @@
+# The command-line program; depends on everything, nothing depends on it (DESIGN.md).
+add_executable(grasp
+  main.cpp
+  console.cpp
+  load_input.cpp
+  info.cpp
+  contacts.cpp
+)
+target_compile_definitions(grasp PRIVATE GRASP_VERSION="${PROJECT_VERSION}")
+target_link_libraries(grasp PRIVATE grasp::core CLI11::CLI11 grasp_warnings)

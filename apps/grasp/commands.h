@@ -1,0 +1,49 @@
+// The subcommands of `grasp` (docs/cli.md). Each has a plain struct of its arguments, filled by
+// the parser in main.cpp, and a run function that returns the exit status or throws:
+// grasp::Error for bad input (exit 2), UsageError for a bad option value (exit 2).
+// Adding a command (`grasp plan`, later) means one struct, one run function, one add_* call.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "console.h"
+#include "grasp/io/load.h"
+
+namespace grasp::cli {
+
+// A bad option value found after parsing (CLI11's own checks throw CLI::ParseError).
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Options shared by the commands that read an assembly.
+struct InputArgs {
+  std::string file;
+  bool quiet = false;
+};
+
+struct InfoArgs {
+  InputArgs input;
+};
+
+struct ContactsArgs {
+  InputArgs input;
+  std::optional<std::string> json;  // "-" for standard output
+  std::optional<double> tolerance;  // unset: the library's default
+  int threads = 0;                  // 0: one per hardware thread
+};
+
+void add_info_command(CLI::App& app, InfoArgs& args);
+void add_contacts_command(CLI::App& app, ContactsArgs& args);
+
+[[nodiscard]] int run_info(const InfoArgs& args, const Console& console);
+[[nodiscard]] int run_contacts(const ContactsArgs& args, const Console& console);
+
+// Loads the assembly with a progress line and prints the loader's warnings.
+[[nodiscard]] LoadResult load_with_progress(const InputArgs& input, const Console& console);
+
+}  // namespace grasp::cli

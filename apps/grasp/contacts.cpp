@@ -1,0 +1,118 @@
+// `grasp contacts FILE`: the connection graph (thesis Def. 3.1, App. A.2) in words, and as JSON
+// with --json (DESIGN.md "contacts --json"); parts that interpenetrate are reported as warnings.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "commands.h"
+#include "grasp/contact/connection_graph.h"
+#include "grasp/contact/interference.h"
+#include "grasp/model/error.h"
+#include "grasp/report/connection_graph_report.h"
+
+namespace grasp::cli {
+namespace {
+
+std::string short_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
+}  // namespace
+
+void add_contacts_command(CLI::App& app, ContactsArgs& args) {
+  CLI::App* cmd = app.add_subcommand(
+      "contacts", "Find the contacts between the parts: the connection graph (thesis App. A.2)");
+  cmd->add_option("FILE", args.input.file,
+                  "Assembly file (STEP, IGES, BREP, OBJ, STL, PLY, glTF, "
+                  ".grasp.json) or a directory of mesh files")
+      ->required();
+  cmd->add_option("--json", args.json,
+                  "Write the connection graph as JSON to OUT ('-': standard output, the words then "
+                  "go to standard error)")
+      ->type_name("OUT");
+  cmd->add_option("--tolerance", args.tolerance,
+                  "Length tolerance: surfaces closer than L touch (default 1e-6 of the assembly's "
+                  "bounding-box diagonal)")
+      ->type_name("L");
+  cmd->add_option("--threads", args.threads,
+                  "Worker threads (0: one per hardware thread); results do not depend on it")
+      ->type_name("N")
+      ->capture_default_str();
+  cmd->add_flag("-q,--quiet", args.input.quiet,
+                "No progress line, and no words on standard error with --json -");
+}
+
+int run_contacts(const ContactsArgs& args, const Console& console) {
+  // Option values are checked before the (possibly long) load.
+  if (args.tolerance && !(std::isfinite(*args.tolerance) && *args.tolerance > 0.0)) {
+    throw UsageError("--tolerance must be a positive length, got " + short_number(*args.tolerance));
+  }
+  if (args.threads < 0) {
+    throw UsageError("--threads must be 0 (one per hardware thread) or more, got " +
+                     std::to_string(args.threads));
+  }
+  if (args.json && args.json->empty()) throw UsageError("--json needs a file name or '-'");
+
+  // An unwritable output file is found before the (possibly long) computation, not after it.
+  const bool json_to_stdout = args.json && *args.json == "-";
+  std::ofstream json_file;
+  if (args.json && !json_to_stdout) {
+    json_file.open(*args.json, std::ios::binary | std::ios::trunc);
+    if (!json_file) throw Error(*args.json, "cannot open the JSON output file for writing");
+  }
+
+  const LoadResult loaded = load_with_progress(args.input, console);
+  const Assembly& assembly = loaded.assembly;
+
+  ContactOptions options;
+  if (args.tolerance) options.tolerance = *args.tolerance;
+  options.threads = args.threads;
+
+  ConnectionGraph graph;
+  {
+    Progress progress(console);
+    options.progress = [&progress](double f) { progress.update("contacts", f); };
+    graph = complete_assembly(assembly, options);
+  }
+  {
+    // Interference means the model is wrong (or the tolerance too small): the contacts found are
+    // still printed, but the user must know the blocking relations built on them are suspect.
+    Progress progress(console);
+    options.progress = [&progress](double f) { progress.update("interference", f); };
+    for (const Interference& i : find_interferences(assembly, options)) {
+      console.warning("parts '" + assembly.parts[i.a].name + "' and '" + assembly.parts[i.b].name +
+                      "' interpenetrate by about " + short_number(i.depth) +
+                      " (more than the tolerance " + short_number(graph.tolerance) + ")");
+    }
+  }
+
+  if (args.json) {
+    const std::string text = dump_json(connection_graph_json(assembly, graph));
+    if (json_to_stdout) {
+      std::cout << text << std::flush;
+    } else {
+      json_file << text;
+      json_file.close();
+      if (!json_file) throw Error(*args.json, "cannot write the JSON output");
+    }
+  }
+  if (json_to_stdout) {
+    if (!console.quiet()) {
+      std::ostringstream words;
+      write_connection_graph_text(words, assembly, graph);
+      std::cerr << words.str() << std::flush;
+    }
+  } else {
+    write_connection_graph_text(std::cout, assembly, graph);
+    std::cout.flush();
+  }
+  if (!std::cout) throw Error("standard output", "write failed");
+  return 0;
+}
+
+}  // namespace grasp::cli

@@ -1,0 +1,109 @@
+// grasp: the command-line program of GRASP (docs/cli.md).
+//
+//   grasp info FILE
+//   grasp contacts FILE [--json OUT|-] [--tolerance L] [--threads N] [--quiet]
+//
+// Exit status: 0 success; 2 bad input or usage, with one line "grasp: error: ..." on standard
+// error; 1 an internal error (a bug: it must not happen). Only this file decides exit statuses
+// and prints errors; the commands (commands.h) return results or throw.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <new>
+#include <string>
+
+#include "commands.h"
+#include "console.h"
+#include "grasp/model/error.h"
+
+#ifndef GRASP_VERSION
+#define GRASP_VERSION "unknown"
+#endif
+
+namespace {
+
+constexpr int kExitInternal = 1;
+constexpr int kExitBadInput = 2;
+
+int fail(int status, const std::string& kind, const std::string& message) {
+  std::cout.flush();
+  std::fprintf(stderr, "grasp: %s: %s\n", kind.c_str(), grasp::cli::one_line(message).c_str());
+  std::fflush(stderr);
+  return status;
+}
+
+// The command named on the command line ("" before one is parsed), for pointing at its --help.
+std::string selected_command(const CLI::App& app) {
+  const auto selected = app.get_subcommands();
+  return selected.empty() ? std::string() : selected.front()->get_name();
+}
+
+int run(int argc, char** argv) {
+  CLI::App app(
+      "GRASP: geometric assembly sequence planning from CAD geometry "
+      "(after R. H. Wilson, On Geometric Assembly Planning, 1992)",
+      "grasp");
+  app.set_version_flag("--version", std::string("grasp ") + GRASP_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+
+  grasp::cli::InfoArgs info;
+  grasp::cli::ContactsArgs contacts;
+  grasp::cli::add_info_command(app, info);
+  grasp::cli::add_contacts_command(app, contacts);
+  // `grasp plan` (assembly sequences) registers here in a later version.
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help, --version
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    const std::string cmd = selected_command(app);
+    // CLI11 says "A subcommand is required" for a misspelt command; name it instead.
+    if (cmd.empty() && argc > 1 && argv[1][0] != '-') {
+      std::string known;
+      for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+        known += (known.empty() ? "" : ", ") + sub->get_name();
+      }
+      return fail(kExitBadInput, "error",
+                  "unknown command '" + std::string(argv[1]) + "' (expected one of " + known +
+                      "; see 'grasp --help')");
+    }
+    return fail(
+        kExitBadInput, "error",
+        std::string(e.what()) + " (see 'grasp " + (cmd.empty() ? "" : cmd + " ") + "--help')");
+  }
+
+  const std::string cmd = selected_command(app);
+  try {
+    if (cmd == "info") {
+      const grasp::cli::Console console(info.input.quiet);
+      return grasp::cli::run_info(info, console);
+    }
+    if (cmd == "contacts") {
+      const grasp::cli::Console console(contacts.input.quiet);
+      return grasp::cli::run_contacts(contacts, console);
+    }
+  } catch (const grasp::cli::UsageError& e) {
+    return fail(kExitBadInput, "error",
+                std::string(e.what()) + " (see 'grasp " + cmd + " --help')");
+  }
+  return fail(kExitInternal, "internal error", "no handler for command '" + cmd + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const grasp::Error& e) {
+    return fail(kExitBadInput, "error", e.what());
+  } catch (const std::bad_alloc&) {
+    return fail(kExitInternal, "internal error", "out of memory");
+  } catch (const std::exception& e) {
+    return fail(kExitInternal, "internal error", e.what());
+  } catch (...) {
+    return fail(kExitInternal, "internal error", "unknown exception");
+  }
+}

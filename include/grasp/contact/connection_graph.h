@@ -1,0 +1,106 @@
+// The connection graph (thesis Def. 3.1): a link between every two parts in contact, each with
+// its contacts and the point-plane constraints that describe the local freedom between them.
+//
+//   grasp::ConnectionGraph g = grasp::complete_assembly(assembly);
+//   for (const grasp::Link& l : g.links) ...
+//
+// Point-plane constraint convention (thesis §3.1.2, DESIGN.md): part `moving` touches part `still`
+// at `point`, where `normal` is the outward normal of still's surface. A local motion (twist
+// about the world origin) ΔX = (v, ω) violates the constraint when [nᵀ, (p × n)ᵀ]·ΔX < 0. Every
+// contact point gives two complementary constraints, one for each part moving.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "grasp/geom/surface.h"
+#include "grasp/geom/types.h"
+#include "grasp/model/assembly.h"
+
+namespace grasp {
+
+enum class ContactType { planar, cylindrical, cylinder_plane, sphere_plane, threaded, edge, point };
+[[nodiscard]] std::string_view to_string(ContactType t);
+
+// One contact between the two parts of a link, seen from the link's first part `a`.
+struct Contact {
+  ContactType type = ContactType::planar;
+  // planar, cylinder-plane, sphere-plane, edge, point: outward normal of a's surface.
+  Vec3 normal = Vec3::Zero();
+  // planar: convex-hull vertices of the contact region (counter-clockwise about `normal`);
+  // cylinder-plane, edge: the ends of the contact segment; sphere-plane, point: the point;
+  // cylindrical, threaded: the ends of the shared axial interval, on the axis.
+  std::vector<Vec3> points;
+  // cylindrical, threaded: the common axis and radius; `a_is_shaft` says which part is inside.
+  Vec3 axis_point = Vec3::Zero();
+  Vec3 axis = Vec3::Zero();
+  double radius = 0.0;
+  bool a_is_shaft = false;
+  // threaded: pitch (advance per turn) and hand, from the declaration.
+  double pitch = 0.0;
+  Hand hand = Hand::right;
+  Vec3 thread_point = Vec3::Zero();  // threaded: the declared point, moved onto the surface
+  // cylindrical, threaded: angular extent of the common surface about `axis`, measured from
+  // `ref`; empty when it goes all the way round.
+  Vec3 ref = Vec3::Zero();
+  std::vector<AngularRange> arcs;
+  double area = 0.0;  // planar, cylindrical, threaded: area of the common surface
+};
+
+struct PointPlaneConstraint {
+  int moving = -1, still = -1;
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::Zero();  // outward normal of still's surface at point
+  // The constraint row [nᵀ, (p × n)ᵀ] applied to the twist (v, ω).
+  [[nodiscard]] double evaluate(const Vec3& v, const Vec3& omega) const {
+    return normal.dot(v) + point.cross(normal).dot(omega);
+  }
+};
+
+struct Link {
+  int a = -1, b = -1;  // a < b
+  std::vector<Contact> contacts;
+  // In complementary pairs: for each contact point, first a moving against b, then b against a.
+  std::vector<PointPlaneConstraint> constraints;
+};
+
+struct ConnectionGraph {
+  int part_count = 0;
+  double tolerance = 0.0;  // the length tolerance the graph was built with
+  std::vector<Link> links;  // sorted by (a, b)
+
+  // The link between parts i and j (either order), or nullptr.
+  [[nodiscard]] const Link* find(int i, int j) const;
+  [[nodiscard]] std::size_t constraint_count() const;
+};
+
+// Options of contact detection. Every default is documented in docs/tolerances.md.
+struct ContactOptions {
+  // Length tolerance: surfaces closer than this are in contact. 0 means the default,
+  // 1e-6 times the assembly's bounding-box diagonal, widened by the parts' mesh deflection
+  // where a curved exact surface is compared through its mesh.
+  double tolerance = 0.0;
+  // Largest angle (radians) between two normals or axes that are taken as parallel.
+  double angular_tolerance = 1e-3;
+  // Detect the polyhedral contacts of thesis §3.1.3 that are not face-face (edge-face,
+  // vertex-face, convex edge or vertex in a concave edge or corner) between mesh facets.
+  bool polyhedral_contacts = true;
+  // Worker threads for the pairwise tests (0: hardware concurrency). Results do not depend on it.
+  int threads = 1;
+  // Called now and then with the fraction of candidate part pairs done.
+  std::function<void(double fraction)> progress;
+};
+
+// The tolerance the options resolve to for this assembly.
+[[nodiscard]] double resolve_tolerance(const Assembly& assembly, const ContactOptions& options);
+
+// COMPLETE-ASSEMBLY (thesis App. A.2): finds all contacts between the parts and records them
+// with their point-plane constraints. Candidate pairs come from a BVH over part and face boxes,
+// so the cost is near-linear in the number of faces for assemblies whose parts touch few others.
+[[nodiscard]] ConnectionGraph complete_assembly(const Assembly& assembly,
+                                                const ContactOptions& options = {});
+
+}  // namespace grasp

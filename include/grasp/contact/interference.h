@@ -1,0 +1,29 @@
+// Interference check: parts that interpenetrate by more than the length tolerance.
+//
+//   for (const grasp::Interference& i : grasp::find_interferences(assembly))
+//     std::cerr << assembly.parts[i.a].name << " and " << assembly.parts[i.b].name
+//               << " interpenetrate by about " << i.depth << '\n';
+//
+// Touching (coplanar faces, an edge on a face, a shaft in a hole of equal radius) is not
+// interference. Detection uses the parts' meshes, so a curved surface is compared within its
+// mesh deflection; the reported depth is an estimate (the largest distance found from a point
+// of one part, inside the other, to the other's surface).
+#pragma once
+
+#include <vector>
+
+#include "grasp/contact/connection_graph.h"
+#include "grasp/model/assembly.h"
+
+namespace grasp {
+
+struct Interference {
+  int a = -1, b = -1;  // a < b
+  double depth = 0.0;  // estimated penetration depth, in model units
+};
+
+// Pairs (a < b) that interpenetrate by more than the tolerance, sorted by (a, b).
+[[nodiscard]] std::vector<Interference> find_interferences(const Assembly& assembly,
+                                                           const ContactOptions& options = {});
+
+}  // namespace grasp

@@ -1,0 +1,53 @@
+// Reading assemblies from files; the loader is chosen by the file's extension.
+//
+//   grasp::LoadResult r = grasp::load_assembly("engine.step");
+//   for (const std::string& w : r.warnings) std::cerr << "warning: " << w << '\n';
+//
+// Formats: STEP (.step/.stp, AP203/214/242, assemblies through XCAF), IGES (.iges/.igs),
+// OpenCASCADE BREP (.brep), meshes through Assimp (.obj, .stl, .ply, .gltf, .glb), a directory of
+// mesh files (one part per file, named by the file stem), and GRASP's own assembly description
+// (.grasp.json, docs/grasp-json.md). Every loader produces the same Assembly: named parts with a
+// world-space mesh, analytic faces where the source has them, and a pose.
+// Bad input throws grasp::Error naming the file (and the part, line and column where known).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "grasp/model/assembly.h"
+
+namespace grasp {
+
+struct LoadOptions {
+  // Meshing of exact (B-rep) surfaces: largest chord deviation, as a fraction of the part's
+  // bounding-box diagonal (default 0.1%), and largest angle between adjacent facets (radians).
+  double relative_deflection = 1e-3;
+  double angular_deflection = 0.35;
+  // Called now and then during long loads with a short description and a fraction in [0, 1].
+  std::function<void(const std::string& stage, double fraction)> progress;
+};
+
+struct LoadResult {
+  Assembly assembly;
+  std::vector<std::string> warnings;  // non-fatal problems (open mesh, renamed duplicate, ...)
+};
+
+[[nodiscard]] LoadResult load_assembly(const std::filesystem::path& path,
+                                       const LoadOptions& options = {});
+
+// The extensions load_assembly understands, lower case with the dot (".step", ".grasp.json").
+[[nodiscard]] const std::vector<std::string>& supported_extensions();
+
+// Derives planar faces of a mesh-only part by merging edge-adjacent, coplanar facets (within
+// `tolerance` of the seed facet's plane and an angle of at most `angular_tolerance`). Each
+// non-planar facet group becomes a FreeformSurface face. Replaces part.faces.
+void derive_faces_from_facets(Part& part, double tolerance, double angular_tolerance = 1e-3);
+
+// Checks a freshly loaded mesh part: throws for an empty mesh or non-finite coordinates; adds a
+// warning for an open or non-manifold mesh. `source` names the file for messages.
+void validate_mesh_part(const Part& part, const std::string& source,
+                        std::vector<std::string>& warnings);
+
+}  // namespace grasp

@@ -1,0 +1,46 @@
+// A set of parts of an assembly, as a bitset of any size with value semantics and hashing.
+//
+//   grasp::PartSet s(5);  s.insert(0);  s.insert(3);
+//   grasp::PartSet rest = s.complement();   // {1, 2, 4}
+//   std::unordered_set<grasp::PartSet, grasp::PartSetHash> seen;
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace grasp {
+
+class PartSet {
+ public:
+  PartSet() = default;
+  explicit PartSet(int universe) : n_(universe), words_((universe + 63) / 64, 0) {}
+  static PartSet all(int universe);
+
+  [[nodiscard]] int universe() const { return n_; }
+  [[nodiscard]] bool contains(int i) const { return (words_[i >> 6] >> (i & 63)) & 1U; }
+  void insert(int i) { words_[i >> 6] |= std::uint64_t{1} << (i & 63); }
+  void erase(int i) { words_[i >> 6] &= ~(std::uint64_t{1} << (i & 63)); }
+  [[nodiscard]] int size() const;
+  [[nodiscard]] bool empty() const;
+  [[nodiscard]] PartSet complement() const;
+  [[nodiscard]] bool is_subset_of(const PartSet& o) const;
+  [[nodiscard]] std::vector<int> members() const;  // increasing
+  PartSet& operator|=(const PartSet& o);
+  PartSet& operator&=(const PartSet& o);
+  PartSet& operator-=(const PartSet& o);
+  friend bool operator==(const PartSet& a, const PartSet& b) = default;
+  // Orders by universe, then as binary numbers with part 0 least significant.
+  friend bool operator<(const PartSet& a, const PartSet& b);
+  [[nodiscard]] std::size_t hash() const;
+
+ private:
+  int n_ = 0;
+  std::vector<std::uint64_t> words_;
+};
+
+struct PartSetHash {
+  std::size_t operator()(const PartSet& s) const { return s.hash(); }
+};
+
+}  // namespace grasp

@@ -1,0 +1,21 @@
+// Writers for the connection graph: the JSON of `grasp contacts --json` (DESIGN.md) and a
+// description in words in the manner of the thesis' fig. A.4.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "grasp/contact/connection_graph.h"
+#include "grasp/model/assembly.h"
+
+namespace grasp {
+
+// {"assembly", "parts", "links": [{"parts", "constraints", "contacts": [...]}], ...}
+[[nodiscard]] nlohmann::ordered_json connection_graph_json(const Assembly& assembly,
+                                                           const ConnectionGraph& graph);
+void write_connection_graph_text(std::ostream& out, const Assembly& assembly,
+                                 const ConnectionGraph& graph);
+// Fixed-format JSON text (deterministic: insertion order, shortest round-trip numbers).
+[[nodiscard]] std::string dump_json(const nlohmann::ordered_json& j);
+
+}  // namespace grasp

@@ -1,0 +1,63 @@
+# One library per module (DESIGN.md); sources listed explicitly.
+
+add_library(grasp_geom
+  geom/types.cpp
+  geom/mesh.cpp
+  geom/surface.cpp
+  geom/bvh.cpp
+  geom/polygon2.cpp
+)
+target_include_directories(grasp_geom PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(grasp_geom PUBLIC Eigen3::Eigen PRIVATE grasp_warnings)
+add_library(grasp::geom ALIAS grasp_geom)
+
+add_library(grasp_model
+  model/assembly.cpp
+  model/part_set.cpp
+)
+target_link_libraries(grasp_model PUBLIC grasp::geom PRIVATE grasp_warnings)
+add_library(grasp::model ALIAS grasp_model)
+
+add_library(grasp_io
+  io/load.cpp
+  io/facets.cpp
+  io/mesh_reader.cpp
+  io/occt_shape.cpp
+  io/occt_reader.cpp
+  io/csg.cpp
+  io/grasp_json.cpp
+)
+target_include_directories(grasp_io PRIVATE ${PROJECT_SOURCE_DIR}/src ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(grasp_io
+  PUBLIC grasp::model
+  PRIVATE grasp_warnings assimp::assimp nlohmann_json::nlohmann_json
+          TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKPrim TKBO TKBool
+          TKShHealing TKMesh TKXSBase TKSTEP TKSTEPBase TKSTEPAttr TKSTEP209 TKIGES TKXCAF
+          TKXDESTEP TKXDEIGES TKLCAF TKCAF TKCDF TKV3d TKService)
+add_library(grasp::io ALIAS grasp_io)
+
+add_library(grasp_contact
+  contact/connection_graph.cpp
+  contact/complete_assembly.cpp
+  contact/planar.cpp
+  contact/curved.cpp
+  contact/polyhedral.cpp
+  contact/constraints.cpp
+  contact/interference.cpp
+  contact/symmetry.cpp
+)
+target_include_directories(grasp_contact PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(grasp_contact PUBLIC grasp::model PRIVATE grasp_warnings Threads::Threads)
+add_library(grasp::contact ALIAS grasp_contact)
+
+add_library(grasp_report
+  report/connection_graph_report.cpp
+)
+target_link_libraries(grasp_report PUBLIC grasp::contact nlohmann_json::nlohmann_json
+                      PRIVATE grasp_warnings)
+add_library(grasp::report ALIAS grasp_report)
+
+add_library(grasp_core INTERFACE)
+target_link_libraries(grasp_core INTERFACE grasp::geom grasp::model grasp::io grasp::contact
+                      grasp::report)
+add_library(grasp::core ALIAS grasp_core)

@@ -1,0 +1,57 @@
+// The contact rules of COMPLETE-ASSEMBLY (thesis App. A.2, §3.1.3), one function per pair of
+// surface types. Each looks at one face of part A and one of part B, given the candidate
+// triangle pairs of the two faces from the broad phase, and appends the contacts it finds, seen
+// from A (Contact::normal is A's outward normal).
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "contact/detail/features.h"
+#include "grasp/contact/connection_graph.h"
+
+namespace grasp::detail {
+
+struct RuleContext {
+  const PartFeatures& a;
+  const PartFeatures& b;
+  double tolerance;          // length
+  double angular_tolerance;  // radians
+  const std::vector<ThreadDeclaration>& threads;
+};
+
+using TrianglePairs = std::vector<std::pair<int, int>>;  // (triangle of A, triangle of B)
+
+// Coplanar faces with opposing normals whose regions overlap in positive area; the contact is the
+// convex hull of the common region (thesis §3.1.3 face–face).
+void planar_contact(const RuleContext& c, int face_a, int face_b, const TrianglePairs& pairs,
+                    std::vector<Contact>& out);
+
+// A shaft in a hole of equal radius on a common axis whose surfaces overlap in positive area of
+// the unrolled (angle, axial) parameter plane, which rules out the false positive of fig. A.3a.
+// Becomes threaded when a declaration lies on the common surface.
+void cylindrical_contact(const RuleContext& c, int face_a, int face_b, const TrianglePairs& pairs,
+                         std::vector<Contact>& out);
+
+// A shaft lying on a plane along a line of positive length that is on both faces (rules out the
+// false positive of fig. A.3b). `a_is_cylinder` says which face is the cylinder.
+void cylinder_plane_contact(const RuleContext& c, int face_a, int face_b, bool a_is_cylinder,
+                            std::vector<Contact>& out);
+
+// A ball touching a plane at a point inside the plane's face.
+void sphere_plane_contact(const RuleContext& c, int face_a, int face_b, bool a_is_sphere,
+                          std::vector<Contact>& out);
+
+// Polyhedral contacts between facets that are not face–face (thesis §3.1.3): a convex edge of
+// one part in a planar face of the other (edge–face, also convex edge–concave edge), and a convex
+// vertex in a face (vertex–face, also convex vertex–concave edge or vertex). Aligned convex edges
+// and vertex–convex-edge touches cannot be described by point-plane constraints (fig. 3.4) and
+// are not reported.
+void polyhedral_contacts(const RuleContext& c, const TrianglePairs& pairs,
+                         std::vector<Contact>& out);
+
+// Point-plane constraints of a contact between link parts a and b (thesis §3.1.3–3.1.4).
+void append_constraints(const Contact& contact, int a, int b,
+                        std::vector<PointPlaneConstraint>& out);
+
+}  // namespace grasp::detail

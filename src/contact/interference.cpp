@@ -1,0 +1,246 @@
+// Interference: parts whose interiors overlap by more than the tolerance.
+//
+// Two tests, both local to where the parts' boxes overlap:
+//  - samples of each part's surface (vertices, edge midpoints, triangle centroids) that lie inside
+//    the other part (ray parity) farther than the threshold from its surface: this finds a part
+//    sunk into, pushed through, or wholly inside another, and is exact at the sample points;
+//  - surfaces that cross transversally: a triangle pair whose common segment passes through the
+//    interior of both triangles (touching surfaces meet only on edges or in a plane); its depth is
+//    how far each triangle reaches behind the other's plane (the smaller of the two), so meshes of
+//    a shaft and a hole of equal radius, whose chords cross by the sagitta, stay below the
+//    threshold (tolerance plus both parts' mesh deflection).
+#include <algorithm>
+#include <cmath>
+
+#include "contact/detail/features.h"
+#include "grasp/contact/interference.h"
+
+namespace grasp {
+namespace {
+
+struct Tri {
+  Vec3 p[3];
+  Vec3 n;
+};
+
+Tri triangle(const TriangleMesh& m, int t) { return {{m.corner(t, 0), m.corner(t, 1), m.corner(t, 2)}, m.normal(t)}; }
+
+// The interval of L (direction dir) where triangle t crosses the plane with signed vertex
+// distances d (vertices within eps of the plane count as on it).
+std::pair<double, double> crossing(const Tri& t, const double d[3], const Vec3& dir, double eps) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  auto take = [&](const Vec3& p) {
+    const double s = dir.dot(p);
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  };
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d[k]) <= eps) take(t.p[k]);
+  }
+  for (int k = 0; k < 3; ++k) {
+    const int j = (k + 1) % 3;
+    if ((d[k] > eps && d[j] < -eps) || (d[k] < -eps && d[j] > eps)) {
+      take(t.p[k] + d[k] / (d[k] - d[j]) * (t.p[j] - t.p[k]));
+    }
+  }
+  return {lo, hi};
+}
+
+// Depth estimate of a triangle pair, or 0 when they do not intersect or are coplanar.
+double pair_depth(const Tri& a, const Tri& b, double eps) {
+  double db[3], da[3];
+  for (int k = 0; k < 3; ++k) {
+    db[k] = a.n.dot(b.p[k] - a.p[0]);
+    da[k] = b.n.dot(a.p[k] - b.p[0]);
+  }
+  auto separated = [eps](const double d[3]) {
+    return (d[0] > eps && d[1] > eps && d[2] > eps) || (d[0] < -eps && d[1] < -eps && d[2] < -eps);
+  };
+  if (separated(db) || separated(da)) return 0.0;
+  auto flat = [eps](const double d[3]) {
+    return std::abs(d[0]) <= eps && std::abs(d[1]) <= eps && std::abs(d[2]) <= eps;
+  };
+  if (flat(db) || flat(da)) return 0.0;
+  Vec3 dir = a.n.cross(b.n);
+  if (dir.norm() < 1e-12) return 0.0;
+  dir.normalize();
+  const auto [a0, a1] = crossing(a, da, dir, eps);
+  const auto [b0, b1] = crossing(b, db, dir, eps);
+  const double lo = std::max(a0, b0), hi = std::min(a1, b1);
+  if (a0 > a1 || b0 > b1 || lo > hi + eps) return 0.0;
+  // The middle of the common segment must be inside both triangles, away from their edges.
+  const double mid = 0.5 * (lo + hi);
+  auto point_on_line = [&](const Tri& t, const double d[3]) {
+    // The crossing points of t with the other plane, interpolated to parameter `mid` along dir.
+    std::vector<Vec3> pts;
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(d[k]) <= eps) pts.push_back(t.p[k]);
+    }
+    for (int k = 0; k < 3; ++k) {
+      const int j = (k + 1) % 3;
+      if ((d[k] > eps && d[j] < -eps) || (d[k] < -eps && d[j] > eps)) {
+        pts.push_back(t.p[k] + d[k] / (d[k] - d[j]) * (t.p[j] - t.p[k]));
+      }
+    }
+    const auto [pmin, pmax] = std::minmax_element(pts.begin(), pts.end(), [&](const Vec3& x, const Vec3& y) {
+      return dir.dot(x) < dir.dot(y);
+    });
+    const double s0 = dir.dot(*pmin), s1 = dir.dot(*pmax);
+    const double w = s1 > s0 ? (mid - s0) / (s1 - s0) : 0.0;
+    return Vec3(*pmin + w * (*pmax - *pmin));
+  };
+  const Vec3 q = point_on_line(a, da);
+  auto interior = [eps](const Tri& t, const Vec3& p) {
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 e = t.p[(k + 1) % 3] - t.p[k];
+      const Vec3 inward = t.n.cross(e).normalized();
+      if (inward.dot(p - t.p[k]) <= eps) return false;
+    }
+    return true;
+  };
+  if (!interior(a, q) || !interior(b, q)) return 0.0;
+  // How far each triangle reaches behind the other's plane (into the other part).
+  const double a_behind = std::max({0.0, -da[0], -da[1], -da[2]});
+  const double b_behind = std::max({0.0, -db[0], -db[1], -db[2]});
+  return std::min(a_behind, b_behind);
+}
+
+// Ray parity: is p inside the closed mesh? The direction is fixed and irrational-looking so that
+// rays through vertices and edges of axis-aligned models are unlikely.
+bool inside(const detail::PartFeatures& f, const Vec3& p) {
+  const Vec3 dir = Vec3(0.5773, 0.6151, 0.5372).normalized();
+  const TriangleMesh& m = f.part->mesh;
+  int hits = 0;
+  f.triangles.query_ray(p, dir, [&](int t) {
+    const Vec3 a = m.corner(t, 0), e1 = m.corner(t, 1) - a, e2 = m.corner(t, 2) - a;
+    const Vec3 pv = dir.cross(e2);
+    const double det = e1.dot(pv);
+    if (std::abs(det) < 1e-300) return;
+    const Vec3 s = p - a;
+    const double u = s.dot(pv) / det;
+    if (u < 0.0 || u > 1.0) return;
+    const Vec3 q = s.cross(e1);
+    const double v = dir.dot(q) / det;
+    if (v < 0.0 || u + v > 1.0) return;
+    if (e2.dot(q) / det > 0.0) ++hits;
+  });
+  return hits % 2 == 1;
+}
+
+double distance_to_triangle(const TriangleMesh& m, int i, const Vec3& p) {
+  {
+    const Vec3 a = m.corner(i, 0), b = m.corner(i, 1), c = m.corner(i, 2);
+    // Closest point on triangle (Ericson, Real-Time Collision Detection §5.1.5).
+    const Vec3 ab = b - a, ac = c - a, ap = p - a;
+    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+    Vec3 q;
+    if (d1 <= 0 && d2 <= 0) {
+      q = a;
+    } else {
+      const Vec3 bp = p - b;
+      const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+      const Vec3 cp = p - c;
+      const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+      const double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
+      if (d3 >= 0 && d4 <= d3) {
+        q = b;
+      } else if (d6 >= 0 && d5 <= d6) {
+        q = c;
+      } else if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+        q = a + d1 / (d1 - d3) * ab;
+      } else if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+        q = a + d2 / (d2 - d6) * ac;
+      } else if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+        q = b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+      } else {
+        const double denom = 1.0 / (va + vb + vc);
+        q = a + ab * (vb * denom) + ac * (vc * denom);
+      }
+    }
+    return (p - q).norm();
+  }
+}
+
+double distance_to_mesh(const TriangleMesh& m, const Vec3& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    best = std::min(best, distance_to_triangle(m, static_cast<int>(t), p));
+  }
+  return best;
+}
+
+// Distance from p to the mesh if it is more than `at_least`, else a value ≤ at_least.
+double distance_beyond(const detail::PartFeatures& f, const Vec3& p, double at_least) {
+  bool near = false;
+  Box3 box;
+  box.extend(p);
+  f.triangles.query(box.inflated(at_least), [&](int) { near = true; });
+  if (near) {
+    // Some triangle box is within reach: measure those exactly.
+    double best = std::numeric_limits<double>::infinity();
+    f.triangles.query(box.inflated(at_least), [&](int t) {
+      best = std::min(best, distance_to_triangle(f.part->mesh, t, p));
+    });
+    if (best <= at_least) return best;
+  }
+  return distance_to_mesh(f.part->mesh, p);
+}
+
+// Deepest sample of x's surface inside y (0 when none is deeper than the threshold).
+double sample_depth(const detail::PartFeatures& x, const detail::PartFeatures& y, double threshold) {
+  const TriangleMesh& m = x.part->mesh;
+  const Box3 region = y.box.inflated(-threshold);
+  if (region.empty()) return 0.0;
+  double depth = 0.0;
+  auto test = [&](const Vec3& p) {
+    if (!region.overlaps(Box3{p, p})) return;
+    const double d = distance_beyond(y, p, threshold);
+    if (d > threshold && d > depth && inside(y, p)) depth = d;
+  };
+  for (const Vec3& v : m.vertices) test(v);
+  for (const auto& e : x.topology.edges()) test(0.5 * (m.vertices[e.v0] + m.vertices[e.v1]));
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const int i = static_cast<int>(t);
+    test((m.corner(i, 0) + m.corner(i, 1) + m.corner(i, 2)) / 3.0);
+  }
+  return depth;
+}
+
+}  // namespace
+
+std::vector<Interference> find_interferences(const Assembly& assembly,
+                                             const ContactOptions& options) {
+  const double tol = resolve_tolerance(assembly, options);
+  const int n = static_cast<int>(assembly.parts.size());
+  std::vector<detail::PartFeatures> features;
+  features.reserve(n);
+  std::vector<Box3> boxes;
+  for (const Part& p : assembly.parts) {
+    features.push_back(detail::make_features(p, tol));
+    boxes.push_back(features.back().box);
+  }
+  const Bvh parts(boxes);
+  std::vector<std::pair<int, int>> candidates;
+  for_each_overlapping_pair(parts, parts, 0.0, [&](int i, int j) {
+    if (i < j) candidates.emplace_back(i, j);
+  });
+  std::sort(candidates.begin(), candidates.end());
+  std::vector<Interference> result;
+  for (const auto& [i, j] : candidates) {
+    const detail::PartFeatures& fa = features[i];
+    const detail::PartFeatures& fb = features[j];
+    const double threshold = tol + fa.deflection + fb.deflection;
+    const TriangleMesh& ma = fa.part->mesh;
+    const TriangleMesh& mb = fb.part->mesh;
+    double depth = 0.0;
+    for_each_overlapping_pair(fa.triangles, fb.triangles, tol, [&](int ta, int tb) {
+      depth = std::max(depth, pair_depth(triangle(ma, ta), triangle(mb, tb), tol));
+    });
+    if (depth <= threshold) depth = std::max(depth, sample_depth(fa, fb, threshold));
+    if (depth <= threshold) depth = std::max(depth, sample_depth(fb, fa, threshold));
+    if (depth > threshold) result.push_back({i, j, depth});
+  }
+  return result;
+}
+
+}  // namespace grasp

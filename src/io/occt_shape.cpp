@@ -1,0 +1,376 @@
+// B-rep solid → Part (thesis App. A.1: polyhedral model plus the exact surfaces behind it).
+#include "io/detail/occt_shape.h"
+
+#include <BRepAdaptor_Curve.hxx>
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_MakeSolid.hxx>
+#include <BRepBuilderAPI_Sewing.hxx>
+#include <BRepLib.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <BRepTools.hxx>
+#include <BRepTools_WireExplorer.hxx>
+#include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
+#include <GCPnts_TangentialDeflection.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Poly_PolygonOnTriangulation.hxx>
+#include <Poly_Triangulation.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Shell.hxx>
+#include <TopoDS_Solid.hxx>
+#include <TopoDS_Wire.hxx>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "grasp/geom/mesh.h"
+#include "grasp/model/error.h"
+
+namespace grasp::detail {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+Vec3 to_vec(const gp_XYZ& p) { return {p.X(), p.Y(), p.Z()}; }
+Vec3 to_vec(const gp_Pnt& p) { return to_vec(p.XYZ()); }
+Vec3 to_vec(const gp_Dir& d) { return to_vec(d.XYZ()); }
+Vec3 to_vec(const gp_Vec& d) { return to_vec(d.XYZ()); }
+
+double normalized_angle(double a) {
+  a = std::fmod(a, kTwoPi);
+  if (a < 0.0) a += kTwoPi;
+  if (a >= kTwoPi) a = 0.0;
+  return a;
+}
+
+// Angular range of the parameter interval [u0, u1] of a surface of revolution whose parameter
+// u turns counter-clockwise about X×Y; `axis` is the axis we report, and angles are measured
+// counter-clockwise about it, so an indirect (left-handed) frame reverses the interval.
+AngularRange angular_range(double u0, double u1, const gp_Ax3& frame, const Vec3& axis) {
+  const Vec3 xy = to_vec(frame.XDirection()).cross(to_vec(frame.YDirection()));
+  const double span = std::clamp(u1 - u0, 0.0, kTwoPi);
+  const double start = xy.dot(axis) > 0.0 ? u0 : -u1;
+  return {normalized_angle(start), span};
+}
+
+// Points of an edge in the direction it is traversed in its wire. The edge's polygon on the
+// face triangulation is preferred so that loop vertices coincide with mesh vertices.
+std::vector<Vec3> edge_points(const TopoDS_Edge& edge, const Handle(Poly_Triangulation) & tri,
+                              const TopLoc_Location& tri_loc, double deflection,
+                              double angular) {
+  std::vector<Vec3> pts;
+  const Handle(Poly_PolygonOnTriangulation)& poly =
+      BRep_Tool::PolygonOnTriangulation(edge, tri, tri_loc);
+  if (!poly.IsNull()) {
+    const gp_Trsf tr = tri_loc.Transformation();
+    const TColStd_Array1OfInteger& nodes = poly->Nodes();
+    for (int i = nodes.Lower(); i <= nodes.Upper(); ++i) {
+      pts.push_back(to_vec(tri->Node(nodes(i)).Transformed(tr)));
+    }
+  } else {
+    const BRepAdaptor_Curve curve(edge);
+    const GCPnts_TangentialDeflection sampler(curve, angular, deflection);
+    for (int i = 1; i <= sampler.NbPoints(); ++i) pts.push_back(to_vec(sampler.Value(i)));
+  }
+  if (edge.Orientation() == TopAbs_REVERSED) std::reverse(pts.begin(), pts.end());
+  return pts;
+}
+
+double signed_area(const Polygon2& poly) {
+  double a = 0.0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2& p = poly[i];
+    const Vec2& q = poly[(i + 1) % poly.size()];
+    a += p.x() * q.y() - q.x() * p.y();
+  }
+  return 0.5 * a;
+}
+
+// The boundary loop of a wire in the plane's (u, v) frame; consecutive repeats removed.
+Polygon2 wire_loop(const TopoDS_Wire& wire, const TopoDS_Face& face, const PlanarSurface& plane,
+                   const Handle(Poly_Triangulation) & tri, const TopLoc_Location& tri_loc,
+                   double deflection, double angular, double eps) {
+  Polygon2 loop;
+  for (BRepTools_WireExplorer ex(wire, face); ex.More(); ex.Next()) {
+    const TopoDS_Edge& edge = ex.Current();
+    if (BRep_Tool::Degenerated(edge)) continue;
+    const std::vector<Vec3> pts = edge_points(edge, tri, tri_loc, deflection, angular);
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {  // the last point starts the next edge
+      const Vec2 q = plane.project(pts[i]);
+      if (loop.empty() || (loop.back() - q).norm() > eps) loop.push_back(q);
+    }
+  }
+  while (loop.size() > 1 && (loop.front() - loop.back()).norm() <= eps) loop.pop_back();
+  return loop;
+}
+
+struct FaceFrame {
+  gp_Pnt point;   // a point inside the face
+  Vec3 normal;    // outward unit normal there (face orientation honoured)
+  double u0, u1, v0, v1;
+};
+
+FaceFrame face_frame(const TopoDS_Face& face, const BRepAdaptor_Surface& surf) {
+  FaceFrame f{};
+  BRepTools::UVBounds(face, f.u0, f.u1, f.v0, f.v1);
+  gp_Vec du, dv;
+  surf.D1(0.5 * (f.u0 + f.u1), 0.5 * (f.v0 + f.v1), f.point, du, dv);
+  gp_Vec n = du.Crossed(dv);
+  if (face.Orientation() == TopAbs_REVERSED) n.Reverse();
+  const double len = n.Magnitude();
+  f.normal = len > 0.0 ? Vec3(to_vec(n) / len) : Vec3::Zero();
+  return f;
+}
+
+// Component of d perpendicular to the unit vector axis.
+Vec3 radial(const Vec3& d, const Vec3& axis) { return d - axis * axis.dot(d); }
+
+Surface classify(const TopoDS_Face& face, const Handle(Poly_Triangulation) & tri,
+                 const TopLoc_Location& tri_loc, double deflection, double angular, double eps) {
+  const BRepAdaptor_Surface surf(face, true);
+  const FaceFrame f = face_frame(face, surf);
+  if (f.normal.isZero()) return FreeformSurface{};
+  switch (surf.GetType()) {
+    case GeomAbs_Plane: {
+      const gp_Pln pln = surf.Plane();
+      PlanarSurface s;
+      s.origin = to_vec(pln.Location());
+      s.normal = f.normal;
+      s.u = to_vec(pln.Position().XDirection());
+      s.v = s.normal.cross(s.u).normalized();
+      const TopoDS_Wire outer = BRepTools::OuterWire(face);
+      if (!outer.IsNull()) {
+        s.loops.push_back(wire_loop(outer, face, s, tri, tri_loc, deflection, angular, eps));
+      }
+      for (TopExp_Explorer ex(face, TopAbs_WIRE); ex.More(); ex.Next()) {
+        const TopoDS_Wire& w = TopoDS::Wire(ex.Current());
+        if (w.IsSame(outer)) continue;
+        s.loops.push_back(wire_loop(w, face, s, tri, tri_loc, deflection, angular, eps));
+      }
+      // Outer loop counter-clockwise seen from outside, holes clockwise, whatever the wires'
+      // orientation flags said.
+      for (std::size_t i = 0; i < s.loops.size(); ++i) {
+        const double a = signed_area(s.loops[i]);
+        if ((i == 0) != (a > 0.0)) std::reverse(s.loops[i].begin(), s.loops[i].end());
+      }
+      return s;
+    }
+    case GeomAbs_Cylinder: {
+      const gp_Cylinder cyl = surf.Cylinder();
+      const gp_Ax3& ax = cyl.Position();
+      CylindricalSurface s;
+      s.axis_point = to_vec(ax.Location());
+      s.axis = to_vec(ax.Direction());
+      s.ref = to_vec(ax.XDirection());
+      s.radius = cyl.Radius();
+      s.t_min = f.v0;  // P(u, v) = L + r (cos u X + sin u Y) + v Z
+      s.t_max = f.v1;
+      s.angles = angular_range(f.u0, f.u1, ax, s.axis);
+      s.convex = f.normal.dot(radial(to_vec(f.point) - s.axis_point, s.axis)) > 0.0;
+      return s;
+    }
+    case GeomAbs_Cone: {
+      const gp_Cone cone = surf.Cone();
+      const gp_Ax3& ax = cone.Position();
+      const double alpha = cone.SemiAngle();
+      ConicalSurface s;
+      s.apex = to_vec(cone.Apex());
+      // The radius grows with v when alpha > 0, so the cone opens towards +Z; else towards -Z.
+      s.axis = to_vec(ax.Direction()) * (alpha > 0.0 ? 1.0 : -1.0);
+      s.ref = to_vec(ax.XDirection());
+      s.half_angle = std::abs(alpha);
+      const double um = 0.5 * (f.u0 + f.u1);
+      const double ta = s.axis.dot(to_vec(surf.Value(um, f.v0)) - s.apex);
+      const double tb = s.axis.dot(to_vec(surf.Value(um, f.v1)) - s.apex);
+      s.t_min = std::min(ta, tb);
+      s.t_max = std::max(ta, tb);
+      s.angles = angular_range(f.u0, f.u1, ax, s.axis);
+      s.convex = f.normal.dot(radial(to_vec(f.point) - s.apex, s.axis)) > 0.0;
+      return s;
+    }
+    case GeomAbs_Sphere: {
+      const gp_Sphere sph = surf.Sphere();
+      SphericalSurface s;
+      s.center = to_vec(sph.Location());
+      s.radius = sph.Radius();
+      s.convex = f.normal.dot(to_vec(f.point) - s.center) > 0.0;
+      int wires = 0;
+      for (TopExp_Explorer ex(face, TopAbs_WIRE); ex.More(); ex.Next()) ++wires;
+      const double tol = 1e-9;
+      s.full = wires == 1 && f.u1 - f.u0 >= kTwoPi - tol && f.v0 <= -0.5 * std::numbers::pi + tol &&
+               f.v1 >= 0.5 * std::numbers::pi - tol;
+      return s;
+    }
+    default:
+      return FreeformSurface{};
+  }
+}
+
+}  // namespace
+
+std::optional<Part> solid_to_part(const TopoDS_Shape& solid, const std::string& name,
+                                  const std::string& source, const LoadOptions& options,
+                                  std::vector<std::string>& warnings) {
+  const std::string who = "part '" + name + "'";
+  int face_count = 0;
+  for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next()) ++face_count;
+  if (face_count == 0) {
+    warnings.push_back(source + ": " + who + " is a solid without faces; skipped");
+    return std::nullopt;
+  }
+  Bnd_Box bnd;
+  BRepBndLib::AddOptimal(solid, bnd, false, false);
+  const double diagonal = bnd.IsVoid() ? 0.0 : std::sqrt(bnd.SquareExtent());
+  if (!(diagonal > 0.0) || !std::isfinite(diagonal)) {
+    throw Error(source, who + ": the solid has no extent (empty or degenerate bounding box)");
+  }
+  const double deflection = options.relative_deflection * diagonal;
+  const double eps = 1e-7 * diagonal;  // welding: far below any feature, far above round-off
+
+  try {
+    // Drop any triangulation stored with the shape so the mesh has the deflection we report.
+    BRepTools::Clean(solid);
+    const BRepMesh_IncrementalMesh mesher(solid, deflection, false, options.angular_deflection,
+                                          false);
+    if (!mesher.IsDone()) throw Error(source, who + ": meshing failed");
+  } catch (const Standard_Failure& e) {
+    throw Error(source, who + ": meshing failed (" + e.GetMessageString() + ")");
+  }
+
+  Part part;
+  part.name = name;
+  part.from_cad = true;
+  part.mesh_deflection = deflection;
+  const gp_Trsf placement = solid.Location().Transformation();
+  const Mat3 rot = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+      std::array<double, 9>{placement.Value(1, 1), placement.Value(1, 2), placement.Value(1, 3),
+                            placement.Value(2, 1), placement.Value(2, 2), placement.Value(2, 3),
+                            placement.Value(3, 1), placement.Value(3, 2), placement.Value(3, 3)}
+          .data());
+  part.pose.rotation = rot;
+  part.pose.translation = to_vec(placement.TranslationPart());
+
+  TriangleMesh raw;
+  std::vector<int> raw_face;  // face index of each raw triangle
+  std::vector<Surface> surfaces;
+  int fi = 0;
+  for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next(), ++fi) {
+    const TopoDS_Face& face = TopoDS::Face(ex.Current());
+    TopLoc_Location loc;
+    const Handle(Poly_Triangulation)& tri = BRep_Tool::Triangulation(face, loc);
+    if (tri.IsNull() || tri->NbTriangles() == 0) {
+      throw Error(source, who + ": meshing failed on face " + std::to_string(fi + 1) + " of " +
+                              std::to_string(face_count));
+    }
+    const gp_Trsf tr = loc.Transformation();
+    // Triangles are stored counter-clockwise about the surface's natural normal; a reversed face
+    // (or a mirroring location) turns them round so that they are CCW seen from outside.
+    const bool flip = (face.Orientation() == TopAbs_REVERSED) != tr.IsNegative();
+    const int base = static_cast<int>(raw.vertices.size());
+    for (int i = 1; i <= tri->NbNodes(); ++i) raw.vertices.push_back(to_vec(tri->Node(i).Transformed(tr)));
+    for (int i = 1; i <= tri->NbTriangles(); ++i) {
+      int a = 0, b = 0, c = 0;
+      tri->Triangle(i).Get(a, b, c);
+      if (flip) std::swap(b, c);
+      raw.triangles.push_back({base + a - 1, base + b - 1, base + c - 1});
+      raw_face.push_back(fi);
+    }
+    surfaces.push_back(classify(face, tri, loc, deflection, options.angular_deflection, eps));
+  }
+
+  part.mesh = weld(raw, eps);
+  // weld keeps the surviving triangles in order (it only drops degenerate ones), so a merge walk
+  // recovers each welded triangle's face.
+  std::vector<AnalyticFace> faces(surfaces.size());
+  for (std::size_t i = 0; i < surfaces.size(); ++i) faces[i].surface = surfaces[i];
+  std::size_t j = 0;
+  for (std::size_t t = 0; t < part.mesh.triangles.size(); ++t) {
+    const auto same = [&](std::size_t r) {
+      for (int k = 0; k < 3; ++k) {
+        if ((raw.vertices[raw.triangles[r][k]] - part.mesh.vertices[part.mesh.triangles[t][k]])
+                .norm() > 2.0 * eps) {
+          return false;
+        }
+      }
+      return true;
+    };
+    while (j < raw.triangles.size() && !same(j)) ++j;
+    if (j == raw.triangles.size()) {
+      throw Error(source, who + ": internal error: welded triangle " + std::to_string(t) +
+                              " has no source face");
+    }
+    faces[raw_face[j]].triangles.push_back(static_cast<int>(t));
+    ++j;
+  }
+  // A face whose triangles all collapsed (a sliver) carries no area; drop it.
+  for (AnalyticFace& f : faces) {
+    if (!f.triangles.empty()) part.faces.push_back(std::move(f));
+  }
+  validate_mesh_part(part, source, warnings);
+  return part;
+}
+
+void silence_opencascade() {
+  static const bool done = [] {
+    Message::DefaultMessenger()->ChangePrinters().Clear();
+    return true;
+  }();
+  (void)done;
+}
+
+std::vector<TopoDS_Shape> solids_of(const TopoDS_Shape& shape, const std::string& source,
+                                    const std::string& what) {
+  std::vector<TopoDS_Shape> solids;
+  for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next()) solids.push_back(ex.Current());
+  if (!solids.empty()) return solids;
+
+  int faces = 0;
+  for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) ++faces;
+  if (faces == 0) return solids;
+
+  // A surface model: sew the faces into shells, then each closed shell bounds a solid. The sewing
+  // tolerance is relative to the model size, as CAD exporters leave gaps of that order.
+  Bnd_Box bnd;
+  BRepBndLib::Add(shape, bnd);
+  const double diagonal = bnd.IsVoid() ? 1.0 : std::sqrt(bnd.SquareExtent());
+  const std::string fail = what + " surface model could not be sewn into a closed solid: ";
+  try {
+    BRepBuilderAPI_Sewing sewing(std::max(1e-6, 1e-5 * diagonal));
+    for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) sewing.Add(ex.Current());
+    sewing.Perform();
+    const TopoDS_Shape sewn = sewing.SewedShape();
+    if (sewing.NbFreeEdges() > 0) {
+      throw Error(source, fail + std::to_string(sewing.NbFreeEdges()) + " free edges remain among " +
+                              std::to_string(faces) + " faces");
+    }
+    int free_faces = 0;
+    for (TopExp_Explorer ex(sewn, TopAbs_FACE, TopAbs_SHELL); ex.More(); ex.Next()) ++free_faces;
+    if (free_faces > 0) {
+      throw Error(source, fail + std::to_string(free_faces) + " faces could not be joined to a shell");
+    }
+    for (TopExp_Explorer ex(sewn, TopAbs_SHELL); ex.More(); ex.Next()) {
+      const TopoDS_Shell& shell = TopoDS::Shell(ex.Current());
+      if (!BRep_Tool::IsClosed(shell)) throw Error(source, fail + "a sewn shell is open");
+      BRepBuilderAPI_MakeSolid make(shell);
+      if (!make.IsDone()) throw Error(source, fail + "no solid could be made from a closed shell");
+      TopoDS_Solid solid = make.Solid();
+      // Sewn shells come in either orientation; turn each so that its volume is positive.
+      if (!BRepLib::OrientClosedSolid(solid)) {
+        throw Error(source, fail + "a sewn shell does not bound a volume");
+      }
+      solids.push_back(solid);
+    }
+  } catch (const Standard_Failure& e) {
+    throw Error(source, fail + e.GetMessageString());
+  }
+  if (solids.empty()) throw Error(source, fail + "no shell was formed");
+  return solids;
+}
+
+}  // namespace grasp::detail

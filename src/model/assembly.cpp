@@ -1,0 +1,43 @@
+#include "grasp/model/assembly.h"
+
+#include <map>
+#include <set>
+
+namespace grasp {
+
+Box3 Assembly::bounding_box() const {
+  Box3 b;
+  for (const Part& p : parts) b.extend(p.mesh.bounding_box());
+  return b;
+}
+
+int Assembly::find_part(const std::string& name) const {
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (parts[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::vector<std::string> make_names_unique(std::vector<Part>& parts) {
+  std::vector<std::string> renamed;
+  std::set<std::string> taken;
+  for (const Part& p : parts) taken.insert(p.name);
+  std::set<std::string> seen;
+  std::map<std::string, int> next_suffix;
+  for (Part& p : parts) {
+    if (seen.insert(p.name).second) continue;
+    int& k = next_suffix[p.name];
+    if (k < 2) k = 2;
+    std::string candidate;
+    do {
+      candidate = p.name + "-" + std::to_string(k++);
+    } while (taken.count(candidate) > 0);
+    renamed.push_back(p.name + " -> " + candidate);
+    p.name = candidate;
+    taken.insert(candidate);
+    seen.insert(candidate);
+  }
+  return renamed;
+}
+
+}  // namespace grasp

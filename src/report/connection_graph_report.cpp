@@ -1,0 +1,269 @@
+#include "grasp/report/connection_graph_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace grasp {
+namespace {
+
+using ordered_json = nlohmann::ordered_json;
+
+// Length scale for tidying printed numbers: the assembly's size, so that a coordinate of 1e-17 in
+// a 100 mm model prints as 0 while one of 1e-3 in a 1 mm model survives. Rounded up to a power of
+// ten so that tidy's grid (a fixed fraction of the scale) is a decimal one: on a grid of
+// 2.345e-7 (the simple assembly's diagonal × 1e-9) 50 itself would become 49.9999999166.
+double output_scale(const Assembly& assembly) {
+  const double d = assembly.bounding_box().diagonal();
+  if (!std::isfinite(d) || !(d > 0.0)) return 1.0;
+  return std::pow(10.0, std::ceil(std::log10(d)));
+}
+
+// A tidied number as JSON: integers stay integers ("1", not "1.0"); other values go through 12
+// significant digits so that the shortest round-trip form nlohmann prints is short as well.
+ordered_json number(double x, double scale) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.12g", tidy(x, scale));
+  const double t = std::strtod(buf, nullptr);
+  if (std::abs(t) < 1e15 && t == std::floor(t)) return static_cast<std::int64_t>(t);
+  return t;
+}
+
+ordered_json vec(const Vec3& v, double scale) {
+  return ordered_json::array({number(v.x(), scale), number(v.y(), scale), number(v.z(), scale)});
+}
+
+// Unit vectors are tidied on their own scale (1), not the model's.
+ordered_json direction(const Vec3& v) { return vec(v, 1.0); }
+
+bool has_axis(ContactType t) { return t == ContactType::cylindrical || t == ContactType::threaded; }
+
+ordered_json contact_json(const Contact& c, const Link& link, double scale) {
+  ordered_json j;
+  j["type"] = std::string(to_string(c.type));
+  if (!has_axis(c.type)) j["normal"] = direction(c.normal);
+  ordered_json points = ordered_json::array();
+  for (const Vec3& p : c.points) points.push_back(vec(p, scale));
+  j["points"] = std::move(points);
+  if (has_axis(c.type)) {
+    j["axis_point"] = vec(c.axis_point, scale);
+    j["axis"] = direction(c.axis);
+    j["radius"] = number(c.radius, scale);
+    j["shaft"] = c.a_is_shaft ? link.a : link.b;
+  }
+  if (c.type == ContactType::threaded) {
+    j["pitch"] = number(c.pitch, scale);
+    j["hand"] = c.hand == Hand::right ? "right" : "left";
+  }
+  if (c.type == ContactType::planar) j["area"] = number(c.area, scale * scale);
+  return j;
+}
+
+// ---- text ----------------------------------------------------------------------------------
+
+std::string fmt(double x, double scale) {
+  double t = tidy(x, scale);
+  if (std::abs(t) < 1e-6 * scale) t = 0.0;  // text shows 6 digits; hide what they cannot show
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", t);
+  return buf;
+}
+
+std::string fmt(const Vec3& v, double scale) {
+  return "(" + fmt(v.x(), scale) + ", " + fmt(v.y(), scale) + ", " + fmt(v.z(), scale) + ")";
+}
+
+// One contact in words, seen from part `self` of the link (normals are outward normals of self's
+// surface, so the contact of the link's second part is flipped).
+std::string describe(const Contact& c, const Link& link, int self, const Assembly& assembly,
+                     double scale) {
+  const bool flip = self != link.a;
+  const Vec3 n = flip ? Vec3(-c.normal) : c.normal;
+  const auto ends = [&] {
+    return c.points.size() == 2
+               ? ", from " + fmt(c.points[0], scale) + " to " + fmt(c.points[1], scale)
+               : std::string();
+  };
+  const auto at = [&] {
+    return c.points.empty() ? std::string() : ", at " + fmt(c.points[0], scale);
+  };
+  std::string s = std::string(to_string(c.type)) + " contact";
+  switch (c.type) {
+    case ContactType::planar:
+      s += ", normal " + fmt(n, 1.0) + ", " + std::to_string(c.points.size()) + " hull point" +
+           (c.points.size() == 1 ? "" : "s") + ", area " + fmt(c.area, scale * scale);
+      break;
+    case ContactType::cylindrical:
+    case ContactType::threaded: {
+      s += ", axis " + fmt(c.axis, 1.0) + " through " + fmt(c.axis_point, scale) + ", radius " +
+           fmt(c.radius, scale);
+      if (c.type == ContactType::threaded) {
+        s += ", pitch " + fmt(c.pitch, scale) +
+             (c.hand == Hand::right ? " right-hand" : " left-hand");
+      }
+      s += ends();
+      const int shaft = c.a_is_shaft ? link.a : link.b;
+      s += ", " + (shaft == self ? std::string("shaft") : assembly.parts[shaft].name + " inside");
+      break;
+    }
+    case ContactType::cylinder_plane:
+    case ContactType::edge:
+      s += ", normal " + fmt(n, 1.0) + ends();
+      break;
+    case ContactType::sphere_plane:
+    case ContactType::point:
+      s += ", normal " + fmt(n, 1.0) + at();
+      break;
+  }
+  return s;
+}
+
+// ---- JSON layout -----------------------------------------------------------------------------
+
+constexpr std::size_t kLineWidth = 100;
+
+bool is_scalar(const ordered_json& j) { return !j.is_structured(); }
+
+// Arrays of scalars (coordinates, names) are always written on one line; an array of such arrays
+// (a point list) joins them when the result fits the line; objects always spread out.
+void write_compact(std::string& out, const ordered_json& j);
+
+bool one_line(const ordered_json& j, std::size_t indent, std::size_t prefix) {
+  if (!j.is_array()) return false;
+  bool nested = false;
+  for (const ordered_json& e : j) {
+    if (is_scalar(e)) continue;
+    if (!e.is_array()) return false;
+    for (const ordered_json& f : e) {
+      if (!is_scalar(f)) return false;
+    }
+    nested = true;
+  }
+  if (!nested) return true;
+  std::string compact;
+  write_compact(compact, j);
+  // +1 for the comma that may follow.
+  return indent + prefix + compact.size() + 1 <= kLineWidth;
+}
+
+void write_compact(std::string& out, const ordered_json& j) {
+  if (!j.is_array()) {
+    out += j.dump();
+    return;
+  }
+  out += '[';
+  bool first = true;
+  for (const ordered_json& e : j) {
+    if (!first) out += ", ";
+    first = false;
+    write_compact(out, e);
+  }
+  out += ']';
+}
+
+void write(std::string& out, const ordered_json& j, std::size_t indent, std::size_t prefix) {
+  if (is_scalar(j)) {
+    out += j.dump();
+    return;
+  }
+  if (j.empty()) {
+    out += j.is_array() ? "[]" : "{}";
+    return;
+  }
+  if (one_line(j, indent, prefix)) {
+    write_compact(out, j);
+    return;
+  }
+  const std::string pad(indent + 2, ' ');
+  out += j.is_array() ? "[\n" : "{\n";
+  bool first = true;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (!first) out += ",\n";
+    first = false;
+    out += pad;
+    std::size_t key_len = 0;
+    if (j.is_object()) {
+      const std::string key = ordered_json(it.key()).dump() + ": ";
+      out += key;
+      key_len = key.size();
+    }
+    write(out, it.value(), indent + 2, key_len);
+  }
+  out += '\n';
+  out += std::string(indent, ' ');
+  out += j.is_array() ? ']' : '}';
+}
+
+}  // namespace
+
+ordered_json connection_graph_json(const Assembly& assembly, const ConnectionGraph& graph) {
+  const double scale = output_scale(assembly);
+  ordered_json j;
+  j["assembly"] = assembly.name;
+  ordered_json parts = ordered_json::array();
+  for (const Part& p : assembly.parts) parts.push_back(p.name);
+  j["parts"] = std::move(parts);
+  // The tolerance is a parameter, not a measured coordinate: written as it was used.
+  j["tolerance"] = graph.tolerance;
+  ordered_json links = ordered_json::array();
+  for (const Link& link : graph.links) {
+    ordered_json l;
+    l["parts"] = ordered_json::array({link.a, link.b});
+    l["constraints"] = link.constraints.size();
+    ordered_json contacts = ordered_json::array();
+    for (const Contact& c : link.contacts) contacts.push_back(contact_json(c, link, scale));
+    l["contacts"] = std::move(contacts);
+    links.push_back(std::move(l));
+  }
+  j["links"] = std::move(links);
+  return j;
+}
+
+void write_connection_graph_text(std::ostream& out, const Assembly& assembly,
+                                 const ConnectionGraph& graph) {
+  const double scale = output_scale(assembly);
+  const int n = static_cast<int>(assembly.parts.size());
+  char tol[32];
+  std::snprintf(tol, sizeof tol, "%.3g", graph.tolerance);
+  out << assembly.name << ": " << n << (n == 1 ? " part, " : " parts, ") << graph.links.size()
+      << (graph.links.size() == 1 ? " link, " : " links, ") << graph.constraint_count()
+      << " point-plane constraints (tolerance " << tol << ")\n";
+
+  // Each link is listed under both of its parts, in order of the other part (links are sorted by
+  // (a, b), so collecting per part keeps that order).
+  std::vector<std::vector<const Link*>> by_part(n);
+  for (const Link& link : graph.links) {
+    if (link.a >= 0 && link.a < n) by_part[link.a].push_back(&link);
+    if (link.b >= 0 && link.b < n) by_part[link.b].push_back(&link);
+  }
+  for (int i = 0; i < n; ++i) {
+    out << assembly.parts[i].name << " (part " << i << ")\n";
+    std::vector<const Link*>& links = by_part[i];
+    std::stable_sort(links.begin(), links.end(), [i](const Link* x, const Link* y) {
+      return (x->a == i ? x->b : x->a) < (y->a == i ? y->b : y->a);
+    });
+    if (links.empty()) out << "  no contacts\n";
+    for (const Link* link : links) {
+      const int other = link->a == i ? link->b : link->a;
+      const std::string head = "  " + assembly.parts[other].name + ": ";
+      if (link->contacts.empty()) out << head << "no contacts\n";
+      for (std::size_t k = 0; k < link->contacts.size(); ++k) {
+        out << (k == 0 ? head : std::string(head.size(), ' '))
+            << describe(link->contacts[k], *link, i, assembly, scale) << '\n';
+      }
+    }
+  }
+}
+
+std::string dump_json(const ordered_json& j) {
+  std::string out;
+  write(out, j, 0, 0);
+  out += '\n';
+  return out;
+}
+
+}  // namespace grasp

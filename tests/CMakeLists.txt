@@ -1,0 +1,47 @@
+# Test programs mirror the source tree; data paths come from CMake (never the working directory).
+include(GoogleTest)
+
+set(GRASP_TEST_DEFS
+  GRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  GRASP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  GRASP_CLI="$<TARGET_FILE:grasp>")
+
+add_library(grasp_test_support STATIC
+  support/shapes.cpp
+  support/solids.cpp
+  support/voxels.cpp
+)
+target_include_directories(grasp_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(grasp_test_support PUBLIC grasp::core GTest::gtest)
+target_compile_definitions(grasp_test_support PUBLIC ${GRASP_TEST_DEFS})
+
+function(grasp_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE grasp_test_support GTest::gtest_main grasp_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+grasp_test(grasp_geom_tests
+  geom/mesh_test.cpp
+  geom/bvh_test.cpp
+  geom/polygon2_test.cpp
+  model/part_set_test.cpp
+)
+grasp_test(grasp_io_tests
+  io/mesh_reader_test.cpp
+  io/occt_reader_test.cpp
+  io/grasp_json_test.cpp
+)
+grasp_test(grasp_contact_tests
+  contact/planar_test.cpp
+  contact/curved_test.cpp
+  contact/polyhedral_test.cpp
+  contact/voxel_test.cpp
+  contact/interference_test.cpp
+  contact/symmetry_test.cpp
+  contact/examples_test.cpp
+)
+grasp_test(grasp_cli_tests
+  apps/cli_test.cpp
+)
+add_dependencies(grasp_cli_tests grasp)

@@ -1,0 +1,547 @@
+// The command-line program as a user meets it: exit statuses, one-line error messages that name
+// the file and the problem, warnings, and the `contacts --json` contract of DESIGN.md on the
+// three-part "simple assembly" of the thesis (App. A, figs. A.1 and A.4).
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int status = -1;  // exit status, or -1 when the program did not exit normally (a crash)
+  std::string out, err;
+};
+
+// Runs the CLI with `args`, capturing standard output and standard error separately.
+RunResult run_cli(const std::vector<std::string>& args) {
+  int out_pipe[2], err_pipe[2];
+  if (pipe(out_pipe) != 0 || pipe(err_pipe) != 0) throw std::runtime_error("pipe failed");
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, out_pipe[1], STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
+  for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) {
+    posix_spawn_file_actions_addclose(&actions, fd);
+  }
+  std::vector<std::string> argv_strings = {GRASP_CLI};
+  argv_strings.insert(argv_strings.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& s : argv_strings) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, GRASP_CLI, &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(out_pipe[1]);
+  close(err_pipe[1]);
+  if (spawned != 0) {
+    close(out_pipe[0]);
+    close(err_pipe[0]);
+    throw std::runtime_error(std::string("cannot start ") + GRASP_CLI);
+  }
+  RunResult r;
+  // Read both pipes as data comes, so that neither can fill up and stall the child.
+  pollfd fds[2] = {{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}};
+  std::string* sinks[2] = {&r.out, &r.err};
+  int open_fds = 2;
+  while (open_fds > 0) {
+    if (poll(fds, 2, -1) < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    for (int k = 0; k < 2; ++k) {
+      if (fds[k].fd < 0 || (fds[k].revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
+      char buf[4096];
+      const ssize_t n = read(fds[k].fd, buf, sizeof buf);
+      if (n > 0) {
+        sinks[k]->append(buf, static_cast<std::size_t>(n));
+      } else if (n == 0 || errno != EINTR) {
+        close(fds[k].fd);
+        fds[k].fd = -1;
+        --open_fds;
+      }
+    }
+  }
+  int wstatus = 0;
+  while (waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
+  }
+  r.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
+  return r;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> result;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) {
+      result.push_back(text.substr(start));
+      break;
+    }
+    result.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  return result;
+}
+
+std::string cli_data(const std::string& name) {
+  return (fs::path(GRASP_TEST_DATA_DIR) / "cli" / name).string();
+}
+
+std::string simple_assembly() {
+  return (fs::path(GRASP_DATA_DIR) / "assemblies" / "simple.grasp.json").string();
+}
+
+// A fresh directory for files written at test time.
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "grasp_cli_test_XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  [[nodiscard]] std::string file(const std::string& name, const std::string& contents) const {
+    const fs::path p = path_ / name;
+    std::ofstream(p, std::ios::binary) << contents;
+    return p.string();
+  }
+  [[nodiscard]] const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// Bytes that are no file format: a fixed linear congruential sequence, so the test is the same
+// on every run. 1000 bytes is no whole number of binary-STL records (84 + 50 n).
+std::string garbage(std::size_t size) {
+  std::string s(size, '\0');
+  std::uint32_t x = 12345;
+  for (char& c : s) {
+    x = x * 1664525U + 1013904223U;
+    c = static_cast<char>(x >> 24);
+  }
+  s[0] = '\x7f';  // not "solid" (ASCII STL) nor "ply"
+  return s;
+}
+
+// Exit status 2 and exactly one line "grasp: error: ..." on standard error that contains the
+// given fragments; nothing on standard output.
+void expect_bad_input(const RunResult& r, const std::vector<std::string>& fragments) {
+  EXPECT_EQ(r.status, 2) << "stderr: " << r.err;
+  const std::vector<std::string> err = lines(r.err);
+  ASSERT_EQ(err.size(), 1U) << "stderr: " << r.err;
+  EXPECT_EQ(err[0].rfind("grasp: error: ", 0), 0U) << err[0];
+  EXPECT_EQ(r.err.back(), '\n');
+  for (const std::string& f : fragments) EXPECT_NE(err[0].find(f), std::string::npos) << err[0];
+  EXPECT_TRUE(r.out.empty()) << "stdout: " << r.out;
+}
+
+void expect_matches(const std::string& text, const std::string& pattern) {
+  EXPECT_TRUE(std::regex_search(text, std::regex(pattern, std::regex::icase)))
+      << "'" << text << "' does not match /" << pattern << "/";
+}
+
+// ---- bad input --------------------------------------------------------------------------------
+
+TEST(CliBadInput, MissingFile) {
+  const std::string file = cli_data("no_such_model.obj");
+  for (const char* cmd : {"info", "contacts"}) {
+    const RunResult r = run_cli({cmd, file});
+    expect_bad_input(r, {file});
+    expect_matches(r.err, "no such file");
+  }
+}
+
+TEST(CliBadInput, UnknownExtension) {
+  const std::string file = cli_data("notes.xyz");
+  const RunResult r = run_cli({"contacts", file});
+  expect_bad_input(r, {file, ".xyz"});
+  expect_matches(r.err, "unknown file type");
+}
+
+TEST(CliBadInput, MalformedJsonNamesLineAndColumn) {
+  // The missing comma is on line 4 of the file.
+  const std::string file = cli_data("malformed.grasp.json");
+  const RunResult r = run_cli({"contacts", file});
+  expect_bad_input(r, {file});
+  expect_matches(r.err, "(line 4, column [0-9]+|:4:[0-9]+)");
+}
+
+TEST(CliBadInput, UnknownPrimitive) {
+  const std::string file = cli_data("unknown_primitive.grasp.json");
+  const RunResult r = run_cli({"info", file});
+  expect_bad_input(r, {file, "pyramid", "lid"});
+}
+
+TEST(CliBadInput, DuplicatePartNamesInAssemblyDescription) {
+  const std::string file = cli_data("duplicate_names.grasp.json");
+  const RunResult r = run_cli({"contacts", file});
+  expect_bad_input(r, {file, "block"});
+  expect_matches(r.err, "duplicate|twice|more than once|already");
+}
+
+TEST(CliBadInput, EmptyMesh) {
+  const std::string file = cli_data("empty.obj");
+  const RunResult r = run_cli({"contacts", file});
+  expect_bad_input(r, {file});
+  expect_matches(r.err, "empty|no (triangles|faces|mesh|geometry)");
+}
+
+TEST(CliBadInput, NanCoordinates) {
+  const std::string file = cli_data("nan.obj");
+  const RunResult r = run_cli({"contacts", file});
+  expect_bad_input(r, {file});
+  expect_matches(r.err, "NaN|non-finite|not a number");
+}
+
+TEST(CliBadInput, SolidWithoutFaces) {
+  const std::string file = cli_data("empty_solid.brep");
+  const RunResult r = run_cli({"contacts", file});
+  expect_bad_input(r, {file});
+  expect_matches(r.err, "no face|empty|no solid|no geometry|no triangles");
+}
+
+TEST(CliBadInput, BinaryGarbageWithMeshExtension) {
+  const TempDir dir;
+  for (const char* name : {"garbage.stl", "garbage.ply", "garbage.obj"}) {
+    const std::string file = dir.file(name, garbage(1000));
+    const RunResult r = run_cli({"contacts", file});
+    SCOPED_TRACE(name);
+    expect_bad_input(r, {file});
+  }
+}
+
+TEST(CliBadInput, NegativeTolerance) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"contacts", simple_assembly(), "--tolerance=-1"},
+        std::vector<std::string>{"contacts", simple_assembly(), "--tolerance", "-1"},
+        std::vector<std::string>{"contacts", simple_assembly(), "--tolerance", "0"}}) {
+    const RunResult r = run_cli(args);
+    SCOPED_TRACE(args.back());
+    expect_bad_input(r, {"--tolerance"});
+  }
+}
+
+TEST(CliBadInput, NotANumberTolerance) {
+  const RunResult r = run_cli({"contacts", simple_assembly(), "--tolerance", "small"});
+  expect_bad_input(r, {"--tolerance"});
+}
+
+TEST(CliBadInput, UsageErrorsExitTwo) {
+  expect_bad_input(run_cli({}), {});                          // no command
+  expect_bad_input(run_cli({"frobnicate"}), {"frobnicate"});  // unknown command
+  expect_bad_input(run_cli({"contacts"}), {"FILE"});          // missing FILE
+  expect_bad_input(run_cli({"contacts", simple_assembly(), "--no-such-option"}),
+                   {"--no-such-option"});
+  expect_bad_input(run_cli({"contacts", simple_assembly(), "--threads", "-3"}), {"--threads"});
+}
+
+TEST(CliBadInput, UnwritableJsonOutput) {
+  const std::string out = (fs::path(GRASP_TEST_DATA_DIR) / "cli" / "no_dir" / "out.json").string();
+  const RunResult r = run_cli({"contacts", simple_assembly(), "--json", out});
+  EXPECT_EQ(r.status, 2);
+  const std::vector<std::string> err = lines(r.err);
+  ASSERT_EQ(err.size(), 1U) << r.err;
+  EXPECT_NE(err[0].find(out), std::string::npos) << err[0];
+}
+
+// ---- warnings ---------------------------------------------------------------------------------
+
+TEST(CliWarnings, OpenMeshWarnsAndSucceeds) {
+  const std::string file = cli_data("open_box.obj");
+  const RunResult r = run_cli({"contacts", file});
+  EXPECT_EQ(r.status, 0) << r.err;
+  const std::vector<std::string> err = lines(r.err);
+  ASSERT_EQ(err.size(), 1U) << r.err;
+  EXPECT_EQ(err[0].rfind("grasp: warning: ", 0), 0U) << err[0];
+  EXPECT_NE(err[0].find("open_box"), std::string::npos) << err[0];
+  expect_matches(err[0], "open");
+  // One part, so no links; the report still appears.
+  EXPECT_NE(r.out.find("1 part, 0 links"), std::string::npos) << r.out;
+}
+
+TEST(CliWarnings, InterferingPartsAreNamedWithDepth) {
+  // Two boxes overlapping by 0.25 along x: interference, reported; the contacts still print.
+  const TempDir dir;
+  const std::string box_a =
+      "o left\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+      "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\n"
+      "f 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+  std::string box_b = box_a;
+  box_b.replace(box_b.find("left"), 4, "right");
+  // The second box is 1 × 0.5 × 0.5, moved to x in [0.75, 1.75], y and z in [0.25, 0.75]: it
+  // enters the first by 0.25 along x, and its corners inside the first are 0.25 from every face.
+  std::string shifted;
+  for (const std::string& line : lines(box_b)) {
+    if (line.rfind("v ", 0) == 0) {
+      double x = 0, y = 0, z = 0;
+      std::sscanf(line.c_str(), "v %lf %lf %lf", &x, &y, &z);
+      shifted += "v " + std::to_string(x + 0.75) + " " + std::to_string(0.25 + 0.5 * y) + " " +
+                 std::to_string(0.25 + 0.5 * z) + "\n";
+    } else {
+      shifted += line + "\n";
+    }
+  }
+  fs::create_directory(dir.path() / "pair");
+  std::ofstream(dir.path() / "pair" / "left.obj") << box_a;
+  std::ofstream(dir.path() / "pair" / "right.obj") << shifted;
+  const RunResult r = run_cli({"contacts", (dir.path() / "pair").string()});
+  EXPECT_EQ(r.status, 0) << r.err;
+  const std::vector<std::string> err = lines(r.err);
+  ASSERT_EQ(err.size(), 1U) << r.err;
+  EXPECT_EQ(err[0].rfind("grasp: warning: ", 0), 0U) << err[0];
+  EXPECT_NE(err[0].find("'left'"), std::string::npos) << err[0];
+  EXPECT_NE(err[0].find("'right'"), std::string::npos) << err[0];
+  // The depth is an estimate from the meshes: within (0, 0.25] plus rounding of the print.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(err[0], m, std::regex("by about ([0-9.eE+-]+)"))) << err[0];
+  const double depth = std::stod(m[1].str());
+  EXPECT_GT(depth, 0.0);
+  EXPECT_LE(depth, 0.25 + 1e-3);
+  EXPECT_NE(r.out.find("2 parts"), std::string::npos) << r.out;
+}
+
+// ---- the simple assembly (thesis fig. A.4) ---------------------------------------------------
+
+nlohmann::json contacts_json(const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args = {"contacts", simple_assembly(), "--json", "-", "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const RunResult r = run_cli(args);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  return nlohmann::json::parse(r.out);  // throws (failing the test) unless stdout is only JSON
+}
+
+bool near(const nlohmann::json& v, std::initializer_list<double> expected, double eps) {
+  if (!v.is_array() || v.size() != expected.size()) return false;
+  std::size_t k = 0;
+  for (double e : expected) {
+    if (std::abs(v[k++].get<double>() - e) > eps) return false;
+  }
+  return true;
+}
+
+TEST(CliContacts, JsonOnStdoutWordsOnStderr) {
+  const RunResult r = run_cli({"contacts", simple_assembly(), "--json", "-"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(nlohmann::json::accept(r.out)) << r.out;
+  EXPECT_EQ(r.out.front(), '{');
+  EXPECT_NE(r.err.find("threaded contact"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("block2 (part 1)"), std::string::npos) << r.err;
+}
+
+TEST(CliContacts, SimpleAssemblyMatchesThesisFigureA4) {
+  const nlohmann::json j = contacts_json();
+  EXPECT_EQ(j["parts"], nlohmann::json::array({"block1", "block2", "peg"}));
+  EXPECT_GT(j["tolerance"].get<double>(), 0.0);
+  const nlohmann::json& links = j["links"];
+  // block1–block2 and block2–peg; block1 and the peg are 30 apart (peg top z = 20, block1 z = 50).
+  ASSERT_EQ(links.size(), 2U) << links.dump();
+
+  // block1 sits on block2: one planar contact, the 100 × 100 square z = 50, seen from block1
+  // (the link's first part) with the outward normal of its bottom face, −z.
+  const nlohmann::json& top = links[0];
+  EXPECT_EQ(top["parts"], nlohmann::json::array({0, 1}));
+  ASSERT_EQ(top["contacts"].size(), 1U) << top.dump();
+  const nlohmann::json& face = top["contacts"][0];
+  EXPECT_EQ(face["type"], "planar");
+  EXPECT_TRUE(near(face["normal"], {0, 0, -1}, 1e-9)) << face["normal"];
+  EXPECT_NEAR(face["area"].get<double>(), 100.0 * 100.0, 1e-6);
+  // The hull is the square's four corners (±50, ±50, 50).
+  ASSERT_EQ(face["points"].size(), 4U) << face.dump();
+  for (const nlohmann::json& p : face["points"]) {
+    EXPECT_NEAR(std::abs(p[0].get<double>()), 50.0, 1e-9);
+    EXPECT_NEAR(std::abs(p[1].get<double>()), 50.0, 1e-9);
+    EXPECT_NEAR(p[2].get<double>(), 50.0, 1e-9);
+  }
+  // Two point-plane constraints (one per part moving) at each hull vertex (thesis §3.1.2).
+  EXPECT_EQ(top["constraints"], 8);
+
+  // The peg in block2's blind hole: the threaded side (declared at (20, 0, 20), pitch 0.2) and
+  // the peg's end against the bottom of the hole at x = 0.
+  const nlohmann::json& peg = links[1];
+  EXPECT_EQ(peg["parts"], nlohmann::json::array({1, 2}));
+  ASSERT_EQ(peg["contacts"].size(), 2U) << peg.dump();
+  const nlohmann::json* thread = nullptr;
+  const nlohmann::json* end = nullptr;
+  for (const nlohmann::json& c : peg["contacts"]) {
+    if (c["type"] == "threaded") thread = &c;
+    if (c["type"] == "planar") end = &c;
+  }
+  ASSERT_NE(thread, nullptr) << peg.dump();
+  ASSERT_NE(end, nullptr) << peg.dump();
+  const nlohmann::json& axis = (*thread)["axis"];
+  EXPECT_TRUE(near(axis, {1, 0, 0}, 1e-9) || near(axis, {-1, 0, 0}, 1e-9)) << axis;
+  EXPECT_NEAR((*thread)["axis_point"][1].get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR((*thread)["axis_point"][2].get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR((*thread)["radius"].get<double>(), 20.0, 1e-6);
+  EXPECT_NEAR((*thread)["pitch"].get<double>(), 0.2, 1e-12);
+  EXPECT_EQ((*thread)["hand"], "right");
+  EXPECT_EQ((*thread)["shaft"], 2);
+  // The shared axial interval is the depth of the hole, x in [0, 50], on the axis.
+  ASSERT_EQ((*thread)["points"].size(), 2U);
+  std::vector<double> xs;
+  for (const nlohmann::json& p : (*thread)["points"]) {
+    xs.push_back(p[0].get<double>());
+    EXPECT_NEAR(p[1].get<double>(), 0.0, 1e-9);
+    EXPECT_NEAR(p[2].get<double>(), 0.0, 1e-9);
+  }
+  std::sort(xs.begin(), xs.end());
+  EXPECT_NEAR(xs[0], 0.0, 1e-6);
+  EXPECT_NEAR(xs[1], 50.0, 1e-6);
+  // The bottom of the hole faces +x out of block2's material (x < 0 there).
+  EXPECT_TRUE(near((*end)["normal"], {1, 0, 0}, 1e-9)) << (*end)["normal"];
+  for (const nlohmann::json& p : (*end)["points"]) {
+    EXPECT_NEAR(p[0].get<double>(), 0.0, 1e-9);
+    EXPECT_LE(std::hypot(p[1].get<double>(), p[2].get<double>()), 20.0 + 1e-6);
+  }
+  // A disc of radius 20, as a polygon inscribed in the circle: a little under π·20².
+  const double disc = 3.141592653589793 * 400.0;
+  EXPECT_LE((*end)["area"].get<double>(), disc + 1e-6);
+  EXPECT_GE((*end)["area"].get<double>(), 0.95 * disc);
+}
+
+TEST(CliContacts, TextListsEachLinkUnderBothParts) {
+  const RunResult r = run_cli({"contacts", simple_assembly()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const std::vector<std::string> out = lines(r.out);
+  ASSERT_FALSE(out.empty());
+  expect_matches(out[0], "^[^:]+: 3 parts, 2 links, [0-9]+ point-plane constraints \\(tolerance ");
+  const auto at = [&](const std::string& s) {
+    return std::find(out.begin(), out.end(), s) - out.begin();
+  };
+  const auto block1 = at("block1 (part 0)"), block2 = at("block2 (part 1)"),
+             peg = at("peg (part 2)");
+  ASSERT_LT(block1, block2);
+  ASSERT_LT(block2, peg);
+  ASSERT_LT(peg, static_cast<long>(out.size()));
+  // Under block1 the face normal is block1's (−z); under block2 it is block2's (+z).
+  EXPECT_EQ(out[block1 + 1].rfind("  block2: planar contact, normal (0, 0, -1)", 0), 0U) << r.out;
+  std::string under_block2, under_peg;
+  for (auto k = block2 + 1; k < peg; ++k) under_block2 += out[k] + "\n";
+  for (auto k = peg + 1; k < static_cast<long>(out.size()); ++k) under_peg += out[k] + "\n";
+  EXPECT_NE(under_block2.find("block1: planar contact, normal (0, 0, 1)"), std::string::npos)
+      << under_block2;
+  EXPECT_NE(under_block2.find("threaded contact"), std::string::npos) << under_block2;
+  EXPECT_NE(under_block2.find("pitch 0.2 right-hand"), std::string::npos) << under_block2;
+  EXPECT_NE(under_block2.find("peg inside"), std::string::npos) << under_block2;
+  EXPECT_NE(under_block2.find("normal (1, 0, 0)"), std::string::npos) << under_block2;
+  EXPECT_NE(under_peg.find("block2: "), std::string::npos) << under_peg;
+  EXPECT_NE(under_peg.find("normal (-1, 0, 0)"), std::string::npos) << under_peg;
+  EXPECT_NE(under_peg.find("shaft"), std::string::npos) << under_peg;
+  EXPECT_EQ(under_peg.find("block1"), std::string::npos) << under_peg;
+}
+
+TEST(CliContacts, JsonToFileAndWordsToStdout) {
+  const TempDir dir;
+  const std::string file = (dir.path() / "graph.json").string();
+  const RunResult r = run_cli({"contacts", simple_assembly(), "--json", file});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("threaded contact"), std::string::npos) << r.out;
+  std::ifstream in(file);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const RunResult to_stdout = run_cli({"contacts", simple_assembly(), "--json", "-", "-q"});
+  EXPECT_EQ(text, to_stdout.out);
+}
+
+TEST(CliContacts, DeterministicJson) {
+  const std::vector<std::string> base = {"contacts", simple_assembly(), "--json", "-", "--quiet"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run_cli(args);
+  };
+  const RunResult first = with({});
+  const RunResult second = with({});
+  const RunResult one = with({"--threads", "1"});
+  const RunResult two = with({"--threads", "2"});
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_FALSE(first.out.empty());
+  EXPECT_EQ(first.out, second.out);
+  EXPECT_EQ(one.out, two.out);
+  EXPECT_EQ(first.out, one.out);
+  // Tidy numbers: no negative zero, no floating-point dust like 1e-17.
+  EXPECT_EQ(first.out.find("-0,"), std::string::npos) << first.out;
+  EXPECT_EQ(first.out.find("-0]"), std::string::npos) << first.out;
+  EXPECT_FALSE(std::regex_search(first.out, std::regex("e-1[0-9]"))) << first.out;
+}
+
+TEST(CliContacts, ToleranceIsUsedAndReported) {
+  const nlohmann::json j = contacts_json({"--tolerance", "0.01"});
+  EXPECT_DOUBLE_EQ(j["tolerance"].get<double>(), 0.01);
+}
+
+// ---- info, help, version ---------------------------------------------------------------------
+
+TEST(CliInfo, SimpleAssembly) {
+  const RunResult r = run_cli({"info", simple_assembly()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_NE(r.out.find("3 parts"), std::string::npos) << r.out;
+  for (const char* name : {"block1 (part 0)", "block2 (part 1)", "peg (part 2)"}) {
+    EXPECT_NE(r.out.find(name), std::string::npos) << r.out;
+  }
+  // block1 is an exact box: six planar faces; block2 and the peg have a cylindrical face each.
+  EXPECT_NE(r.out.find("6 faces: 6 planar"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 cylindrical"), std::string::npos) << r.out;
+  // Assembly box: block2 from −50, the peg out to x = 100, block1 up to z = 100.
+  EXPECT_NE(r.out.find("assembly box: (-50, -50, -50) to (100, 50, 100)"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("threaded contact through (20, 0, 20), pitch 0.2, right-hand"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(CliInfo, MeshFacesComeFromFacets) {
+  const RunResult r = run_cli({"info", cli_data("open_box.obj")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("10 triangles"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("5 faces: 5 planar, all from facets"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("box (0, 0, 0) to (1, 1, 1)"), std::string::npos) << r.out;
+}
+
+TEST(CliHelp, EveryCommandHasHelp) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--help"}, std::vector<std::string>{"info", "--help"},
+        std::vector<std::string>{"contacts", "--help"}}) {
+    const RunResult r = run_cli(args);
+    SCOPED_TRACE(args.front());
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
+  }
+  const RunResult contacts = run_cli({"contacts", "--help"});
+  for (const char* option : {"--json", "--tolerance", "--threads", "--quiet"}) {
+    EXPECT_NE(contacts.out.find(option), std::string::npos) << contacts.out;
+  }
+}
+
+TEST(CliHelp, Version) {
+  const RunResult r = run_cli({"--version"});
+  EXPECT_EQ(r.status, 0);
+  expect_matches(r.out, "^grasp [0-9]+\\.[0-9]+\\.[0-9]+\n$");
+}
+
+}  // namespace

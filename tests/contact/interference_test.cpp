@@ -1,0 +1,94 @@
+// Interference: overlaps by more than the tolerance are reported by pair, touching never.
+#include <gtest/gtest.h>
+
+#include "contact/contact_test_util.h"
+#include "grasp/contact/interference.h"
+
+namespace grasp::test {
+namespace {
+
+std::vector<Interference> check(std::vector<Part> parts, double tolerance = 1e-6) {
+  ContactOptions options;
+  options.tolerance = tolerance;
+  return find_interferences(make_assembly(std::move(parts)), options);
+}
+
+class InterferenceTest : public ::testing::TestWithParam<bool> {};
+
+TEST_P(InterferenceTest, TouchingIsNotInterference) {
+  const bool a = GetParam();
+  EXPECT_TRUE(check({make_box("a", {0, 0, 0}, {1, 1, 1}, a), make_box("b", {0, 0, 1}, {1, 1, 2}, a)}).empty());
+  EXPECT_TRUE(check({make_box("a", {0, 0, 0}, {1, 1, 1}, a), make_box("b", {1, 0, 0}, {2, 1, 1}, a)}).empty());
+  EXPECT_TRUE(check({make_box("a", {0, 0, 0}, {1, 1, 1}, a), make_box("b", {1, 1, 1}, {2, 2, 2}, a)}).empty());
+  EXPECT_TRUE(check({make_box("a", {0, 0, 0}, {3, 3, 1}, a), make_box("b", {1, 1, 1}, {2, 2, 2}, a)}).empty());
+}
+
+TEST_P(InterferenceTest, SunkCubeIsReportedWithItsDepth) {
+  const bool a = GetParam();
+  const auto found =
+      check({make_box("slab", {0, 0, 0}, {3, 3, 1}, a), make_box("cube", {1, 1, 0.9}, {2, 2, 1.9}, a)});
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].a, 0);
+  EXPECT_EQ(found[0].b, 1);
+  EXPECT_NEAR(found[0].depth, 0.1, 1e-9);
+}
+
+TEST_P(InterferenceTest, ShiftedTwinsOverlapByTheShift) {
+  // Same cross-section, shifted half a unit: every crossing lies on face boundaries.
+  const bool a = GetParam();
+  const auto found =
+      check({make_box("a", {0, 0, 0}, {1, 1, 1}, a), make_box("b", {0.5, 0, 0}, {1.5, 1, 1}, a)});
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_NEAR(found[0].depth, 0.5, 1e-9);
+}
+
+TEST_P(InterferenceTest, CrossedBarsInterfere) {
+  const bool a = GetParam();
+  const auto found =
+      check({make_box("x", {-2, -0.1, -0.1}, {2, 0.1, 0.1}, a), make_box("y", {-0.1, -2, -0.1}, {0.1, 2, 0.1}, a)});
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_GT(found[0].depth, 0.1);
+}
+
+TEST_P(InterferenceTest, PartInsideAnotherInterferes) {
+  const bool a = GetParam();
+  const auto found =
+      check({make_box("outer", {0, 0, 0}, {4, 4, 4}, a), make_box("inner", {1, 1, 1.5}, {2, 2, 2})});
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_NEAR(found[0].depth, 1.0, 1e-9);  // the inner cube's corner is 1 from the outer's wall
+}
+
+TEST_P(InterferenceTest, OverlapWithinToleranceIsNotReported) {
+  const bool a = GetParam();
+  EXPECT_TRUE(check({make_box("a", {0, 0, 0}, {1, 1, 1}, a), make_box("b", {0, 0, 0.9995}, {1, 1, 2}, a)},
+                    1e-3)
+                  .empty());
+}
+
+TEST_P(InterferenceTest, ShaftInHoleOfEqualRadiusIsNotInterference) {
+  TubeSpec shaft;
+  shaft.r_out = 1;
+  shaft.height = 3;
+  TubeSpec collar;
+  collar.base = {0, 0, 1};
+  collar.r_in = 1;
+  collar.r_out = 2;
+  // A collar meshed with other facet angles than the shaft (as two CAD parts would be): the
+  // facets cross by at most the chord sagitta, which the mesh deflection covers.
+  collar.start = 0.05;
+  collar.segments = 40;
+  Part s = make_tube("shaft", shaft, GetParam());
+  Part c = make_tube("collar", collar, GetParam());
+  const double sagitta = 1.0 - std::cos(3.14159265358979 / 40);
+  s.mesh_deflection = c.mesh_deflection = sagitta;
+  EXPECT_TRUE(check({s, c}).empty());
+  // A shaft 10% too thick interferes.
+  shaft.r_out = 1.1;
+  EXPECT_EQ(check({make_tube("shaft", shaft, GetParam()), make_tube("collar", collar, GetParam())}).size(), 1u);
+}
+
+INSTANTIATE_TEST_SUITE_P(AnalyticAndMesh, InterferenceTest, ::testing::Values(true, false),
+                         [](const auto& info) { return info.param ? "analytic" : "mesh"; });
+
+}  // namespace
+}  // namespace grasp::test

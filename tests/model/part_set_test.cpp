@@ -1,0 +1,46 @@
+#include "grasp/model/part_set.h"
+
+#include <gtest/gtest.h>
+
+#include "grasp/model/assembly.h"
+
+namespace grasp {
+namespace {
+
+TEST(PartSet, BasicsAcrossWordBoundaries) {
+  PartSet s(130);
+  s.insert(0);
+  s.insert(64);
+  s.insert(129);
+  EXPECT_EQ(s.size(), 3);
+  EXPECT_EQ(s.members(), (std::vector<int>{0, 64, 129}));
+  const PartSet c = s.complement();
+  EXPECT_EQ(c.size(), 127);
+  EXPECT_FALSE(c.contains(64));
+  PartSet u = s;
+  u |= c;
+  EXPECT_EQ(u, PartSet::all(130));
+  EXPECT_TRUE(s.is_subset_of(u));
+  EXPECT_FALSE(u.is_subset_of(s));
+  EXPECT_NE(s.hash(), c.hash());
+  PartSet d = u;
+  d -= s;
+  EXPECT_EQ(d, c);
+}
+
+TEST(Names, DuplicatesGetSuffixes) {
+  std::vector<Part> parts(4);
+  parts[0].name = "bolt";
+  parts[1].name = "bolt";
+  parts[2].name = "bolt-2";
+  parts[3].name = "bolt";
+  const auto renamed = make_names_unique(parts);
+  EXPECT_EQ(parts[0].name, "bolt");
+  EXPECT_EQ(parts[1].name, "bolt-3");
+  EXPECT_EQ(parts[2].name, "bolt-2");
+  EXPECT_EQ(parts[3].name, "bolt-4");
+  EXPECT_EQ(renamed.size(), 2u);
+}
+
+}  // namespace
+}  // namespace grasp

@@ -1,0 +1,47 @@
+// Test solids built directly as grasp::Part, with analytic faces as a CAD reader would give them
+// (`analytic = true`) or as bare meshes whose faces are derived from facets (`analytic = false`).
+// Geometry is exact and simple, so expected contacts can be worked out by hand.
+#pragma once
+
+#include <string>
+
+#include "grasp/model/assembly.h"
+
+namespace grasp::test {
+
+// Axis-aligned box [lo, hi].
+Part make_box(const std::string& name, const Vec3& lo, const Vec3& hi, bool analytic = true);
+
+// Axis-aligned plate [lo, hi] with a rectangular through-hole [hole_lo, hole_hi] in x and y.
+Part make_frame(const std::string& name, const Vec3& lo, const Vec3& hi, const Vec2& hole_lo,
+                const Vec2& hole_hi, bool analytic = true);
+
+// A sector of a tube about the axis through `base` along unit `axis`, radii [r_in, r_out]
+// (r_in = 0: solid), axial length `height`, angles [start, start + span] measured from `ref`
+// (span = 2π: full). `segments` facets per full turn.
+struct TubeSpec {
+  Vec3 base = Vec3::Zero();
+  Vec3 axis = Vec3::UnitZ();
+  Vec3 ref = Vec3::UnitX();
+  double r_in = 0.0, r_out = 1.0;
+  double height = 1.0;
+  double start = 0.0, span = 6.283185307179586;
+  int segments = 48;
+};
+Part make_tube(const std::string& name, const TubeSpec& spec, bool analytic = true);
+
+// A ball (UV sphere with rings × 2·rings facets).
+Part make_ball(const std::string& name, const Vec3& center, double radius, int rings = 16,
+               bool analytic = true);
+
+// A polyhedron given by its vertices and its faces (vertex indices, counter-clockwise seen from
+// outside); the faces are fan-triangulated and become planar faces.
+Part make_polyhedron(const std::string& name, const std::vector<Vec3>& vertices,
+                     const std::vector<std::vector<int>>& faces);
+
+// Drops the analytic faces and derives planar faces from the facets, as for a mesh file.
+Part as_mesh(Part part, double tolerance = 1e-9);
+
+Assembly make_assembly(std::vector<Part> parts);
+
+}  // namespace grasp::test
