@@ -47,6 +47,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(apps/grasp)
+add_subdirectory(tools)
 
 if(GRASP_BUILD_TESTS)
   enable_testing()

@@ -27,7 +27,8 @@ add_library(grasp_io
   io/csg.cpp
   io/grasp_json.cpp
 )
-target_include_directories(grasp_io PRIVATE ${PROJECT_SOURCE_DIR}/src ${OpenCASCADE_INCLUDE_DIR})
+target_include_directories(grasp_io PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(grasp_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(grasp_io
   PUBLIC grasp::model
   PRIVATE grasp_warnings assimp::assimp nlohmann_json::nlohmann_json

@@ -5,11 +5,11 @@
 //    the other part (ray parity) farther than the threshold from its surface: this finds a part
 //    sunk into, pushed through, or wholly inside another, and is exact at the sample points;
 //  - surfaces that cross transversally: a triangle pair whose common segment passes through the
-//    interior of both triangles (touching surfaces meet only on edges or in a plane); its depth is
-//    how far each triangle reaches behind the other's plane (the smaller of the two), so meshes of
-//    a shaft and a hole of equal radius, whose chords cross by the sagitta, stay below the
-//    threshold (tolerance plus both parts' mesh deflection).
+//    interior of both triangles (touching surfaces meet only on edges or in a plane), probed
+//    into the wedge behind both faces (probe_wedge), which finds crossed bars whose vertices all
+//    lie outside each other. The threshold is the tolerance plus both parts' mesh deflection.
 #include <algorithm>
+#include <optional>
 #include <cmath>
 
 #include "contact/detail/features.h"
@@ -46,8 +46,9 @@ std::pair<double, double> crossing(const Tri& t, const double d[3], const Vec3& 
   return {lo, hi};
 }
 
-// Depth estimate of a triangle pair, or 0 when they do not intersect or are coplanar.
-double pair_depth(const Tri& a, const Tri& b, double eps) {
+// A point where the two triangles cross transversally (their common segment passes through the
+// interior of both), if they do.
+std::optional<Vec3> crossing_point(const Tri& a, const Tri& b, double eps) {
   double db[3], da[3];
   for (int k = 0; k < 3; ++k) {
     db[k] = a.n.dot(b.p[k] - a.p[0]);
@@ -56,18 +57,18 @@ double pair_depth(const Tri& a, const Tri& b, double eps) {
   auto separated = [eps](const double d[3]) {
     return (d[0] > eps && d[1] > eps && d[2] > eps) || (d[0] < -eps && d[1] < -eps && d[2] < -eps);
   };
-  if (separated(db) || separated(da)) return 0.0;
+  if (separated(db) || separated(da)) return std::nullopt;
   auto flat = [eps](const double d[3]) {
     return std::abs(d[0]) <= eps && std::abs(d[1]) <= eps && std::abs(d[2]) <= eps;
   };
-  if (flat(db) || flat(da)) return 0.0;
+  if (flat(db) || flat(da)) return std::nullopt;
   Vec3 dir = a.n.cross(b.n);
-  if (dir.norm() < 1e-12) return 0.0;
+  if (dir.norm() < 1e-12) return std::nullopt;
   dir.normalize();
   const auto [a0, a1] = crossing(a, da, dir, eps);
   const auto [b0, b1] = crossing(b, db, dir, eps);
   const double lo = std::max(a0, b0), hi = std::min(a1, b1);
-  if (a0 > a1 || b0 > b1 || lo > hi + eps) return 0.0;
+  if (a0 > a1 || b0 > b1 || lo > hi + eps) return std::nullopt;
   // The middle of the common segment must be inside both triangles, away from their edges.
   const double mid = 0.5 * (lo + hi);
   auto point_on_line = [&](const Tri& t, const double d[3]) {
@@ -98,11 +99,8 @@ double pair_depth(const Tri& a, const Tri& b, double eps) {
     }
     return true;
   };
-  if (!interior(a, q) || !interior(b, q)) return 0.0;
-  // How far each triangle reaches behind the other's plane (into the other part).
-  const double a_behind = std::max({0.0, -da[0], -da[1], -da[2]});
-  const double b_behind = std::max({0.0, -db[0], -db[1], -db[2]});
-  return std::min(a_behind, b_behind);
+  if (!interior(a, q) || !interior(b, q)) return std::nullopt;
+  return q;
 }
 
 // Ray parity: is p inside the closed mesh? The direction is fixed and irrational-looking so that
@@ -206,6 +204,35 @@ double sample_depth(const detail::PartFeatures& x, const detail::PartFeatures& y
   return depth;
 }
 
+// Where two surfaces cross, the parts overlap in the wedge behind both faces, unless the
+// crossing is a meshing artefact of surfaces that meet (a shaft in a hole of equal radius, whose
+// chords cross at a shallow angle with opposing normals). Probe into the wedge along the
+// bisector of the inward normals: a point inside both parts, deeper than the threshold in each,
+// is interference; its depth is the smaller of its two distances to the surfaces.
+constexpr int kMaxProbedCrossings = 256;
+
+double probe_wedge(const detail::PartFeatures& fa, const detail::PartFeatures& fb, const Vec3& q,
+                   const Vec3& na, const Vec3& nb, double threshold) {
+  const Vec3 bisector = -(na + nb);
+  if (bisector.norm() < 1e-6) return 0.0;
+  const Vec3 d = bisector.normalized();
+  // Steps growing by 25% from 4 thresholds while the probe stays inside both parts.
+  double depth = 0.0;
+  for (double s = 4.0 * threshold; s < 1e6 * threshold; s *= 1.25) {
+    const Vec3 p = q + s * d;
+    if (!fa.box.overlaps(Box3{p, p}) || !fb.box.overlaps(Box3{p, p})) break;
+    const double da = distance_beyond(fa, p, threshold);
+    const double db = distance_beyond(fb, p, threshold);
+    if (da <= threshold || db <= threshold) {
+      if (depth > 0.0) break;
+      continue;
+    }
+    if (!inside(fa, p) || !inside(fb, p)) break;
+    depth = std::max(depth, std::min(da, db));
+  }
+  return depth;
+}
+
 }  // namespace
 
 std::vector<Interference> find_interferences(const Assembly& assembly,
@@ -232,12 +259,19 @@ std::vector<Interference> find_interferences(const Assembly& assembly,
     const double threshold = tol + fa.deflection + fb.deflection;
     const TriangleMesh& ma = fa.part->mesh;
     const TriangleMesh& mb = fb.part->mesh;
-    double depth = 0.0;
-    for_each_overlapping_pair(fa.triangles, fb.triangles, tol, [&](int ta, int tb) {
-      depth = std::max(depth, pair_depth(triangle(ma, ta), triangle(mb, tb), tol));
-    });
-    if (depth <= threshold) depth = std::max(depth, sample_depth(fa, fb, threshold));
-    if (depth <= threshold) depth = std::max(depth, sample_depth(fb, fa, threshold));
+    // Samples first: exact where they fall; crossings only when no sample is deep enough.
+    double depth = std::max(sample_depth(fa, fb, threshold), sample_depth(fb, fa, threshold));
+    int crossings = 0;
+    if (depth <= threshold) {
+      for_each_overlapping_pair(fa.triangles, fb.triangles, tol, [&](int ta, int tb) {
+        if (crossings >= kMaxProbedCrossings || depth > threshold) return;
+        const Tri x = triangle(ma, ta), y = triangle(mb, tb);
+        if (auto q = crossing_point(x, y, tol)) {
+          ++crossings;
+          depth = std::max(depth, probe_wedge(fa, fb, *q, x.n, y.n, threshold));
+        }
+      });
+    }
     if (depth > threshold) result.push_back({i, j, depth});
   }
   return result;

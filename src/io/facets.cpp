@@ -38,7 +38,8 @@ double signed_area(const Polygon2& loop) {
 // undirected edge cancel, repeated same-direction half-edges stay with their multiplicity. The
 // result has equal in- and out-degree at every vertex, so tracing it always closes, even when
 // the region touches itself at a vertex or a non-manifold edge runs through its interior.
-std::vector<HalfEdge> boundary_half_edges(const TriangleMesh& mesh, const std::vector<int>& region) {
+std::vector<HalfEdge> boundary_half_edges(const TriangleMesh& mesh,
+                                          const std::vector<int>& region) {
   struct Oriented {
     int lo, hi, sign;  // sign +1 for lo→hi
     bool operator<(const Oriented& o) const { return std::tie(lo, hi) < std::tie(o.lo, o.hi); }
@@ -58,7 +59,8 @@ std::vector<HalfEdge> boundary_half_edges(const TriangleMesh& mesh, const std::v
   for (size_t i = 0; i < all.size();) {
     size_t j = i;
     int net = 0;
-    for (; j < all.size() && all[j].lo == all[i].lo && all[j].hi == all[i].hi; ++j) net += all[j].sign;
+    for (; j < all.size() && all[j].lo == all[i].lo && all[j].hi == all[i].hi; ++j)
+      net += all[j].sign;
     for (int c = 0; c < std::abs(net); ++c) {
       boundary.push_back(net > 0 ? HalfEdge{all[i].lo, all[i].hi} : HalfEdge{all[i].hi, all[i].lo});
     }

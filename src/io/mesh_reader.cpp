@@ -72,7 +72,9 @@ std::string one_line(const std::string& message) {
 }
 
 std::string_view trim(std::string_view s) {
-  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; };
+  const auto blank = [](char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+  };
   while (!s.empty() && blank(s.front())) s.remove_prefix(1);
   while (!s.empty() && blank(s.back())) s.remove_suffix(1);
   return s;
@@ -262,7 +264,9 @@ std::vector<RawPart> read_obj(const fs::path& path) {
         }
         if (index < 0) {
           index += static_cast<int>(vertices.size()) + 1;
-          if (index < 1) fail(line.number, "face vertex '" + std::string(token) + "' is before the first vertex");
+          if (index < 1)
+            fail(line.number,
+                 "face vertex '" + std::string(token) + "' is before the first vertex");
         }
         largest = std::max(largest, index);
         faces.corners.push_back(index - 1);
@@ -342,7 +346,8 @@ struct Affine {
 
 Affine to_affine(const aiMatrix4x4& m) {
   Affine a;
-  const float rows[3][4] = {{m.a1, m.a2, m.a3, m.a4}, {m.b1, m.b2, m.b3, m.b4}, {m.c1, m.c2, m.c3, m.c4}};
+  const float rows[3][4] = {
+      {m.a1, m.a2, m.a3, m.a4}, {m.b1, m.b2, m.b3, m.b4}, {m.c1, m.c2, m.c3, m.c4}};
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) a.linear(r, c) = widen(rows[r][c]);
     a.translation[r] = widen(rows[r][3]);
@@ -402,7 +407,8 @@ std::vector<RawPart> read_with_assimp(const fs::path& path) {
   // No step that merges nodes or pre-transforms vertices: the node tree carries the parts.
   const aiScene* scene =
       importer.ReadFile(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-  if (scene == nullptr) throw Error(file, "cannot read the file: " + one_line(importer.GetErrorString()));
+  if (scene == nullptr)
+    throw Error(file, "cannot read the file: " + one_line(importer.GetErrorString()));
   if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mRootNode == nullptr ||
       scene->mNumMeshes == 0) {
     throw Error(file, "no meshes in the file");
@@ -458,7 +464,8 @@ LoadResult finish(std::vector<RawPart> raw, const fs::path& source, std::string 
   const double tolerance = kFaceTolerance * assembly.bounding_box().diagonal();
   for (size_t i = 0; i < assembly.parts.size(); ++i) {
     if (options.progress) {
-      options.progress("deriving faces", static_cast<double>(i) / static_cast<double>(assembly.parts.size()));
+      options.progress("deriving faces",
+                       static_cast<double>(i) / static_cast<double>(assembly.parts.size()));
     }
     derive_faces_from_facets(assembly.parts[i], tolerance);
   }
@@ -487,7 +494,8 @@ LoadResult read_mesh_directory(const fs::path& dir, const LoadOptions& options) 
     }
   }
   if (ec) throw Error(name, "cannot list the directory: " + ec.message());
-  if (files.empty()) throw Error(name, "no mesh files (.obj, .stl, .ply, .gltf, .glb) in the directory");
+  if (files.empty())
+    throw Error(name, "no mesh files (.obj, .stl, .ply, .gltf, .glb) in the directory");
   std::sort(files.begin(), files.end(),
             [](const fs::path& a, const fs::path& b) { return a.filename() < b.filename(); });
   std::sort(warnings.begin(), warnings.end());

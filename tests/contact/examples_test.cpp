@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <set>
 
 #include "contact/contact_test_util.h"
 #include "grasp/contact/interference.h"
@@ -12,10 +13,13 @@ namespace {
 
 std::string data(const std::string& name) { return std::string(GRASP_DATA_DIR) + "/assemblies/" + name; }
 
-TEST(Examples, SimpleMatchesThesisFigA4) {
-  // Fig. A.1/A.4: block2–peg threaded (axis along the peg, pitch 0.2) and planar (the peg's end
-  // on the bottom of the blind hole), block1–block2 planar, nothing else.
-  const Assembly a = load_assembly(data("simple.grasp.json")).assembly;
+// Fig. A.1/A.4: block2–peg threaded (axis along the peg, pitch 0.2) and planar (the peg's end
+// on the bottom of the blind hole), block1–block2 planar, nothing else.
+class SimpleExample : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SimpleExample, MatchesThesisFigA4) {
+  Assembly a = load_assembly(data(GetParam())).assembly;
+  if (a.threads.empty()) a.threads.push_back({Vec3(20, 0, 20), 0.2, Hand::right});  // STEP has none
   ASSERT_EQ(a.parts.size(), 3u);
   const int block1 = a.find_part("block1"), block2 = a.find_part("block2"), peg = a.find_part("peg");
   const ConnectionGraph g = complete_assembly(a);
@@ -51,15 +55,33 @@ TEST(Examples, SimpleMatchesThesisFigA4) {
   EXPECT_TRUE(find_interferences(a).empty());
 }
 
-TEST(Examples, CrateLinksAsBuilt) {
-  // Box (floor, right wall, two side walls; open at the top and the left), cargo inside touching
-  // floor, right wall and both side walls; lid (top plate on the walls, left plate against the
-  // box's left end faces); each screw: shank threaded in the box floor with its tip on the hole
-  // bottom, shank through the lid's left plate, head on the lid's outer face.
-  const Assembly a = load_assembly(data("crate.grasp.json")).assembly;
+INSTANTIATE_TEST_SUITE_P(JsonAndStep, SimpleExample,
+                         ::testing::Values("simple.grasp.json", "simple.step"),
+                         [](const auto& info) { return info.index == 0 ? "json" : "step"; });
+
+// Box (floor, right wall, two side walls; open at the top and the left), cargo inside touching
+// floor, right wall and both side walls; lid (top plate on the walls, left plate against the
+// box's left end faces); each screw: shank threaded in the box floor with its tip on the hole
+// bottom, shank through the lid's left plate, head on the lid's outer face.
+class CrateExample : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CrateExample, LinksAsBuilt) {
+  Assembly a = load_assembly(data(GetParam())).assembly;
   ASSERT_EQ(a.parts.size(), 5u);
+  if (a.threads.empty()) {  // STEP carries no declarations: the JSON model's
+    a.threads = load_assembly(data("crate.grasp.json")).assembly.threads;
+  }
   const int box = a.find_part("box"), cargo = a.find_part("cargo"), lid = a.find_part("lid");
-  const int s1 = a.find_part("screw1"), s2 = a.find_part("screw2");
+  int s1 = a.find_part("screw1"), s2 = a.find_part("screw2");
+  if (s1 < 0) {  // instances of one "screw" product in the STEP file
+    s1 = a.find_part("screw");
+    s2 = a.find_part("screw-2");
+  }
+  ASSERT_GE(box, 0);
+  ASSERT_GE(cargo, 0);
+  ASSERT_GE(lid, 0);
+  ASSERT_GE(s1, 0);
+  ASSERT_GE(s2, 0);
   const ConnectionGraph g = complete_assembly(a);
   EXPECT_EQ(g.links.size(), 6u);
   const Link* bc = g.find(box, cargo);
@@ -85,6 +107,28 @@ TEST(Examples, CrateLinksAsBuilt) {
     EXPECT_EQ(in_lid->contacts.size(), 2u);
   }
   EXPECT_EQ(g.find(s1, s2), nullptr);
+  EXPECT_TRUE(find_interferences(a).empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(JsonAndStep, CrateExample,
+                         ::testing::Values("crate.grasp.json", "crate.step"),
+                         [](const auto& info) { return info.index == 0 ? "json" : "step"; });
+
+TEST(Examples, BlocksObjIsABridge) {
+  // Slab, two piers on it, a deck on the piers, a capstone on the deck; all face to face.
+  const Assembly a = load_assembly(data("blocks.obj")).assembly;
+  const ConnectionGraph g = complete_assembly(a);
+  std::set<std::set<std::string>> links;
+  for (const Link& l : g.links) {
+    EXPECT_GE(count_type(l, ContactType::planar), 1);
+    links.insert({a.parts[l.a].name, a.parts[l.b].name});
+  }
+  const std::set<std::set<std::string>> expected = {{"base slab", "left pier"},
+                                                    {"base slab", "right pier"},
+                                                    {"left pier", "deck"},
+                                                    {"right pier", "deck"},
+                                                    {"deck", "capstone"}};
+  EXPECT_EQ(links, expected);
   EXPECT_TRUE(find_interferences(a).empty());
 }
 

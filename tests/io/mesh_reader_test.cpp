@@ -224,7 +224,8 @@ TEST(MeshReader, ObjOpenMeshLoadsWithAWarning) {
 
 TEST(MeshReader, ObjFaceWithoutObjectsOrGroupsIsNamedByStem) {
   ScratchDir dir;
-  const fs::path p = dir.write("lone.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  // Starts with a UTF-8 byte order mark, as some Windows tools write.
+  const fs::path p = dir.write("lone.obj", "\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   const LoadResult r = load_assembly(p);
   ASSERT_EQ(names(r.assembly), (std::vector<std::string>{"lone"}));
   EXPECT_EQ(r.warnings.size(), 1u);  // a single triangle is open
@@ -411,8 +412,8 @@ TEST(MeshReader, BinaryGarbageWithAMeshExtensionIsAnError) {
 TEST(MeshReader, BlocksExampleLoads) {
   const LoadResult r = load_assembly(std::string(GRASP_DATA_DIR) + "/assemblies/blocks.obj");
   EXPECT_TRUE(r.warnings.empty());
-  ASSERT_EQ(names(r.assembly), (std::vector<std::string>{"base slab", "left pier", "right pier",
-                                                         "deck", "capstone"}));
+  ASSERT_EQ(names(r.assembly),
+            (std::vector<std::string>{"base slab", "left pier", "right pier", "deck", "capstone"}));
   const double volume[5] = {6, 2, 2, 6, 1};
   for (int i = 0; i < 5; ++i) {
     const Part& p = r.assembly.parts[i];
