@@ -40,6 +40,7 @@ grasp_test(grasp_contact_tests
   contact/interference_test.cpp
   contact/symmetry_test.cpp
   contact/examples_test.cpp
+  contact/csg_contacts_test.cpp
 )
 grasp_test(grasp_cli_tests
   apps/cli_test.cpp

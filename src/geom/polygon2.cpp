@@ -15,37 +15,45 @@ double signed_area(const Polygon2& polygon) {
 }
 
 Polygon2 convex_hull(std::vector<Vec2> points, double eps) {
+  // Exact monotone chain first (strict turns), then the tolerance: a vertex within eps of the
+  // chord of its neighbours is dropped, again until none is. Applying eps inside the chain
+  // instead loses extreme points among clusters of near-duplicates.
   std::sort(points.begin(), points.end(), [](const Vec2& a, const Vec2& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   });
-  points.erase(std::unique(points.begin(), points.end(),
-                           [eps](const Vec2& a, const Vec2& b) { return (a - b).norm() <= eps; }),
-               points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
   if (points.size() < 3) return points;
-  // A point is kept only when it turns left by more than eps (distance to the chord).
-  auto turns_left = [eps](const Vec2& o, const Vec2& a, const Vec2& b) {
-    const double len = (b - o).norm();
-    return len > 0.0 && cross2(a - o, b - o) > eps * len;
-  };
   Polygon2 hull(2 * points.size());
   std::size_t k = 0;
   for (const Vec2& p : points) {
-    while (k >= 2 && !turns_left(hull[k - 2], hull[k - 1], p)) --k;
+    while (k >= 2 && cross2(hull[k - 1] - hull[k - 2], p - hull[k - 2]) <= 0.0) --k;
     hull[k++] = p;
   }
   for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
     const Vec2& p = points[i];
-    while (k >= lower && !turns_left(hull[k - 2], hull[k - 1], p)) --k;
+    while (k >= lower && cross2(hull[k - 1] - hull[k - 2], p - hull[k - 2]) <= 0.0) --k;
     hull[k++] = p;
   }
   hull.resize(k - 1);
-  // Merge near-duplicate vertices the chain may leave when points cluster.
-  Polygon2 out;
-  for (const Vec2& p : hull) {
-    if (out.empty() || (p - out.back()).norm() > eps) out.push_back(p);
+  bool changed = true;
+  while (changed && hull.size() >= 3) {
+    changed = false;
+    for (std::size_t i = 0; i < hull.size() && hull.size() >= 3; ++i) {
+      const Vec2& prev = hull[(i + hull.size() - 1) % hull.size()];
+      const Vec2& next = hull[(i + 1) % hull.size()];
+      const Vec2 chord = next - prev;
+      const double len = chord.norm();
+      const double dist = len > 0.0 ? std::abs(cross2(chord, hull[i] - prev)) / len
+                                    : (hull[i] - prev).norm();
+      if (dist <= eps || (hull[i] - prev).norm() <= eps) {
+        hull.erase(hull.begin() + static_cast<std::ptrdiff_t>(i));
+        changed = true;
+        break;
+      }
+    }
   }
-  while (out.size() > 1 && (out.front() - out.back()).norm() <= eps) out.pop_back();
-  return out;
+  if (hull.size() < 3) return hull;
+  return hull;
 }
 
 Polygon2 clip_convex(const Polygon2& subject, const Polygon2& clip_ccw) {

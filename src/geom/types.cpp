@@ -33,14 +33,15 @@ Vec3 any_perpendicular(const Vec3& n) {
 }
 
 double tidy(double x, double scale) {
-  const double q = (scale > 0.0 ? scale : 1.0) * 1e-9;
-  double r = std::round(x / q) * q;
-  // Keep the printed digits short: round to 12 significant digits as well.
-  if (r != 0.0) {
-    const double mag = std::pow(10.0, std::floor(std::log10(std::abs(r))) - 11);
-    r = std::round(r / mag) * mag;
-  }
-  return r == 0.0 ? 0.0 : r;  // no negative zero
+  // A power-of-ten grid 1e-9 of the scale or finer, so that round inputs stay round (50 prints
+  // as 50, 0.2 as 0.2) and noise below the grid disappears.
+  const double magnitude = scale > 0.0 ? scale : 1.0;
+  const double q = std::pow(10.0, std::floor(std::log10(magnitude)) - 9);
+  const double r = std::round(x / q) * q;
+  if (r == 0.0) return 0.0;  // no negative zero
+  // Division by the inverse grid gives the nearest double to the decimal (0.2, not 0.2000..01).
+  const double inverse = std::pow(10.0, 9 - std::floor(std::log10(magnitude)));
+  return std::round(x * inverse) / inverse;
 }
 
 }  // namespace grasp

@@ -14,6 +14,16 @@ TEST(Polygon2, HullDropsInteriorAndCollinearPoints) {
   EXPECT_NEAR(signed_area(hull), 4.0, 1e-12);
 }
 
+TEST(Polygon2, HullKeepsCornersAmongNearDuplicates) {
+  // Regression: clipped pieces give corners repeated with rounding noise; the hull kept an
+  // interior point and lost the corner (3.5, 0.5) when the tolerance was applied in the chain.
+  std::vector<Vec2> pts = {{0.5, 0.5}, {0.867, 0.5}, {3.435, 0.5}, {3.5, 0.5}, {3.5 - 1e-15, 0.5 + 1e-16},
+                           {3.5, 0.5 + 1e-15}, {3.5, 0.52}, {3.5, 3.5}, {0.5, 3.5}, {3.5 + 1e-16, 0.5}};
+  const Polygon2 hull = convex_hull(pts, 5e-6);
+  ASSERT_EQ(hull.size(), 4u);
+  EXPECT_NEAR(signed_area(hull), 9.0, 1e-9);
+}
+
 TEST(Polygon2, ClipOfTwoSquaresIsTheirIntersection) {
   const Polygon2 a = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
   const Polygon2 b = {{1, 1}, {3, 1}, {3, 3}, {1, 3}};
