@@ -32,6 +32,10 @@ add_compile_options(-ffp-contract=off)
 add_library(grasp_warnings INTERFACE)
 target_compile_options(grasp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
                        -Wno-deprecated-declarations $<$<BOOL:${GRASP_WERROR}>:-Werror>)
+# GCC 12 warns falsely about std::string copies at -O3 (GCC bug 105329, -Wrestrict).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(grasp_warnings INTERFACE -Wno-restrict)
+endif()
 
 if(GRASP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

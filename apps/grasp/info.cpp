@@ -6,6 +6,7 @@
 #include <string>
 
 #include "commands.h"
+#include "grasp/contact/symmetry.h"
 #include "grasp/geom/surface.h"
 
 namespace grasp::cli {
@@ -91,6 +92,13 @@ int run_info(const InfoArgs& args, const Console& console) {
     out << "    box " << box_text(p.mesh.bounding_box(), scale);
     if (p.from_cad) out << "; exact surfaces, mesh within " << fmt(p.mesh_deflection, scale);
     out << '\n';
+    const PartSymmetry sym = part_symmetry(p, 1e-6 * box.diagonal());
+    if (sym.kind == PartSymmetry::Kind::axis) {
+      out << "    symmetric about the axis " << fmt(sym.axis, 1.0) << " through "
+          << fmt(sym.point, scale) << '\n';
+    } else if (sym.kind == PartSymmetry::Kind::point) {
+      out << "    symmetric about the point " << fmt(sym.point, scale) << '\n';
+    }
   }
   out << "assembly box: " << box_text(box, scale) << ", diagonal " << fmt(box.diagonal(), scale)
       << '\n';

@@ -513,6 +513,11 @@ TEST(CliInfo, SimpleAssembly) {
   EXPECT_NE(r.out.find("threaded contact through (20, 0, 20), pitch 0.2, right-hand"),
             std::string::npos)
       << r.out;
+  // Only the peg is symmetric (App. A.2): its cylinder and both end discs share the x axis;
+  // the blocks have planar faces of three directions.
+  EXPECT_NE(r.out.find("symmetric about the axis (1, 0, 0) through (0, 0, 0)"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("symmetric"), r.out.rfind("symmetric")) << r.out;
 }
 
 TEST(CliInfo, MeshFacesComeFromFacets) {
