@@ -13,6 +13,7 @@
 
 #include "contact/detail/features.h"
 #include "contact/detail/rules.h"
+#include "grasp/geom/polygon2.h"
 #include "grasp/contact/connection_graph.h"
 
 namespace grasp {
@@ -21,6 +22,18 @@ namespace detail {
 const PlanarSurface* planar(const Part& part, int face) {
   if (face < 0) return nullptr;
   return std::get_if<PlanarSurface>(&part.faces[face].surface);
+}
+
+PlaneFrame::PlaneFrame(const PlanarSurface& plane)
+    : origin(plane.origin),
+      normal(plane.normal),
+      u(any_perpendicular(plane.normal)),
+      v(plane.normal.cross(any_perpendicular(plane.normal))) {}
+
+Polygon2 PlaneFrame::triangle(const TriangleMesh& mesh, int t) const {
+  Polygon2 p = {project(mesh.corner(t, 0)), project(mesh.corner(t, 1)), project(mesh.corner(t, 2))};
+  if (signed_area(p) < 0.0) std::swap(p[1], p[2]);
+  return p;
 }
 
 int triangle_edge(const PartFeatures& f, int triangle, int slot) {

@@ -233,22 +233,16 @@ void cylinder_plane_contact(const RuleContext& c, int face_a, int face_b, bool a
   }
   // Clip each piece of the generator against the planar face's triangles.
   const Vec3 base = f.origin + f.radius * w;
-  const Vec3 u = any_perpendicular(n);
-  const Vec3 v = n.cross(u);
+  const PlaneFrame frame(*plane);
   const TriangleMesh& mp = fp.part->mesh;
   for (const auto& [t0, t1] : merged) {
     const Vec3 p0 = base + t0 * f.axis, p1 = base + t1 * f.axis;
-    const Vec2 a2(u.dot(p0 - plane->origin), v.dot(p0 - plane->origin));
-    const Vec2 b2(u.dot(p1 - plane->origin), v.dot(p1 - plane->origin));
+    const Vec2 a2 = frame.project(p0), b2 = frame.project(p1);
     std::vector<std::pair<double, double>> inside;
     for (int t : fp.part->faces[face_p].triangles) {
-      Polygon2 tri(3);
-      for (int k = 0; k < 3; ++k) {
-        const Vec3 d = mp.corner(t, k) - plane->origin;
-        tri[k] = {u.dot(d), v.dot(d)};
+      if (auto r = clip_segment_tight(a2, b2, frame.triangle(mp, t), c.tolerance)) {
+        inside.push_back(*r);
       }
-      if (signed_area(tri) < 0.0) std::swap(tri[1], tri[2]);
-      if (auto r = clip_segment_tight(a2, b2, tri, c.tolerance)) inside.push_back(*r);
     }
     std::sort(inside.begin(), inside.end());
     const double length = (p1 - p0).norm();
@@ -285,19 +279,12 @@ void sphere_plane_contact(const RuleContext& c, int face_a, int face_b, bool a_i
   if (std::abs(h - sphere->radius) > c.tolerance) return;
   const Vec3 point = sphere->center - h * n;
   // The point must be on the planar face ...
-  const Vec3 u = any_perpendicular(n);
-  const Vec3 v = n.cross(u);
-  const Vec2 q(u.dot(point - plane->origin), v.dot(point - plane->origin));
+  const PlaneFrame frame(*plane);
+  const Vec2 q = frame.project(point);
   const TriangleMesh& mp = fp.part->mesh;
   bool on_plane = false;
   for (int t : fp.part->faces[face_p].triangles) {
-    Polygon2 tri(3);
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 d = mp.corner(t, k) - plane->origin;
-      tri[k] = {u.dot(d), v.dot(d)};
-    }
-    if (signed_area(tri) < 0.0) std::swap(tri[1], tri[2]);
-    if (distance_to_convex(q, tri) <= c.tolerance) {
+    if (distance_to_convex(q, frame.triangle(mp, t)) <= c.tolerance) {
       on_plane = true;
       break;
     }

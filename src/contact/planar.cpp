@@ -6,22 +6,6 @@
 #include "grasp/geom/polygon2.h"
 
 namespace grasp::detail {
-namespace {
-
-// Projects a triangle into the (u, v) frame, counter-clockwise.
-Polygon2 project_ccw(const TriangleMesh& mesh, int t, const Vec3& origin, const Vec3& u,
-                     const Vec3& v) {
-  Polygon2 p(3);
-  for (int k = 0; k < 3; ++k) {
-    const Vec3 d = mesh.corner(t, k) - origin;
-    p[k] = {u.dot(d), v.dot(d)};
-  }
-  if (signed_area(p) < 0.0) std::swap(p[1], p[2]);
-  return p;
-}
-
-}  // namespace
-
 void planar_contact(const RuleContext& c, int face_a, int face_b, const TrianglePairs& pairs,
                     std::vector<Contact>& out) {
   const PlanarSurface* p = planar(*c.a.part, face_a);
@@ -37,15 +21,11 @@ void planar_contact(const RuleContext& c, int face_a, int face_b, const Triangle
       if (std::abs(q->normal.dot(ma.corner(ta, k) - q->origin)) > c.tolerance) return;
     }
   }
-  const Vec3 n = p->normal;
-  const Vec3 u = any_perpendicular(n);
-  const Vec3 v = n.cross(u);
-  const Vec3& origin = p->origin;
+  const PlaneFrame frame(*p);
   double area = 0.0;
   std::vector<Vec2> points;
   for (const auto& [ta, tb] : pairs) {
-    const Polygon2 common =
-        clip_convex(project_ccw(ma, ta, origin, u, v), project_ccw(mb, tb, origin, u, v));
+    const Polygon2 common = clip_convex(frame.triangle(ma, ta), frame.triangle(mb, tb));
     if (common.size() < 3) continue;
     const double a = signed_area(common);
     if (a <= 0.0) continue;
@@ -63,9 +43,9 @@ void planar_contact(const RuleContext& c, int face_a, int face_b, const Triangle
   if (signed_area(hull) <= c.tolerance * diameter || area <= c.tolerance * diameter) return;
   Contact contact;
   contact.type = ContactType::planar;
-  contact.normal = n;
+  contact.normal = p->normal;
   contact.area = area;
-  for (const Vec2& x : hull) contact.points.push_back(origin + x.x() * u + x.y() * v);
+  for (const Vec2& x : hull) contact.points.push_back(frame.lift(x));
   out.push_back(std::move(contact));
 }
 

@@ -21,17 +21,10 @@ struct FaceView {
   const PartFeatures& owner;
   int face;
   const PlanarSurface& plane;
-  Vec3 u, v;
+  PlaneFrame frame;
 
-  [[nodiscard]] Vec2 project(const Vec3& p) const {
-    return {u.dot(p - plane.origin), v.dot(p - plane.origin)};
-  }
-  [[nodiscard]] Polygon2 triangle(int t) const {
-    const TriangleMesh& m = owner.part->mesh;
-    Polygon2 tri = {project(m.corner(t, 0)), project(m.corner(t, 1)), project(m.corner(t, 2))};
-    if (signed_area(tri) < 0.0) std::swap(tri[1], tri[2]);
-    return tri;
-  }
+  [[nodiscard]] Vec2 project(const Vec3& p) const { return frame.project(p); }
+  [[nodiscard]] Polygon2 triangle(int t) const { return frame.triangle(owner.part->mesh, t); }
   // Triangles of the face whose boxes come within eps of the box.
   [[nodiscard]] std::vector<int> near(const Box3& box, double eps) const {
     std::vector<int> out;
@@ -81,8 +74,7 @@ void features_in_faces(const RuleContext& c, const PartFeatures& x, const PartFe
   }
   auto view_of = [&](int g) {
     const PlanarSurface& plane = *planar(*y.part, g);
-    const Vec3 u = any_perpendicular(plane.normal);
-    return FaceView{y, g, plane, u, plane.normal.cross(u)};
+    return FaceView{y, g, plane, PlaneFrame(plane)};
   };
   auto emit = [&](ContactType type, const Vec3& face_normal, std::vector<Vec3> points) {
     Contact contact;

@@ -1,4 +1,5 @@
 // CSG trees → OpenCASCADE solids (thesis App. A.1: parts described in constructive solid geometry).
+#include "grasp/geom/polygon2.h"
 #include "io/detail/csg.h"
 
 #include <BRepAlgoAPI_Common.hxx>
@@ -44,15 +45,6 @@ void require_positive(const CsgContext& ctx, const CsgNode& node, const char* fi
   }
 }
 
-double signed_area(const Polygon2& poly) {
-  double a = 0.0;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Vec2& p = poly[i];
-    const Vec2& q = poly[(i + 1) % poly.size()];
-    a += p.x() * q.y() - q.x() * p.y();
-  }
-  return 0.5 * a;
-}
 
 // A closed polygonal wire in the z = 0 plane, counter-clockwise when `ccw`.
 TopoDS_Wire polygon_wire(Polygon2 poly, bool ccw, const Vec2& shift, double z) {

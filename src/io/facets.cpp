@@ -14,6 +14,7 @@
 #include <tuple>
 #include <vector>
 
+#include "grasp/geom/polygon2.h"
 #include "grasp/geom/mesh.h"
 #include "grasp/geom/surface.h"
 #include "grasp/io/load.h"
@@ -26,13 +27,6 @@ struct HalfEdge {
   auto operator<=>(const HalfEdge&) const = default;
 };
 
-double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-double signed_area(const Polygon2& loop) {
-  double twice = 0.0;
-  for (size_t i = 0; i < loop.size(); ++i) twice += cross2(loop[i], loop[(i + 1) % loop.size()]);
-  return 0.5 * twice;
-}
 
 // The boundary of a set of triangles as a 1-chain: half-edges of opposite direction on the same
 // undirected edge cancel, repeated same-direction half-edges stay with their multiplicity. The

@@ -1,4 +1,5 @@
 // B-rep solid → Part (thesis App. A.1: polyhedral model plus the exact surfaces behind it).
+#include "grasp/geom/polygon2.h"
 #include "io/detail/occt_shape.h"
 
 #include <BRepAdaptor_Curve.hxx>
@@ -82,15 +83,6 @@ std::vector<Vec3> edge_points(const TopoDS_Edge& edge, const Handle(Poly_Triangu
   return pts;
 }
 
-double signed_area(const Polygon2& poly) {
-  double a = 0.0;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Vec2& p = poly[i];
-    const Vec2& q = poly[(i + 1) % poly.size()];
-    a += p.x() * q.y() - q.x() * p.y();
-  }
-  return 0.5 * a;
-}
 
 // The boundary loop of a wire in the plane's (u, v) frame; consecutive repeats removed.
 Polygon2 wire_loop(const TopoDS_Wire& wire, const TopoDS_Face& face, const PlanarSurface& plane,

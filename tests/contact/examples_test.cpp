@@ -57,7 +57,7 @@ TEST_P(SimpleExample, MatchesThesisFigA4) {
 
 INSTANTIATE_TEST_SUITE_P(JsonAndStep, SimpleExample,
                          ::testing::Values("simple.grasp.json", "simple.step"),
-                         [](const auto& info) { return info.index == 0 ? "json" : "step"; });
+                         [](const auto& p) { return p.index == 0 ? "json" : "step"; });
 
 // Box (floor, right wall, two side walls; open at the top and the left), cargo inside touching
 // floor, right wall and both side walls; lid (top plate on the walls, left plate against the
@@ -112,7 +112,7 @@ TEST_P(CrateExample, LinksAsBuilt) {
 
 INSTANTIATE_TEST_SUITE_P(JsonAndStep, CrateExample,
                          ::testing::Values("crate.grasp.json", "crate.step"),
-                         [](const auto& info) { return info.index == 0 ? "json" : "step"; });
+                         [](const auto& p) { return p.index == 0 ? "json" : "step"; });
 
 TEST(Examples, BlocksObjIsABridge) {
   // Slab, two piers on it, a deck on the piers, a capstone on the deck; all face to face.

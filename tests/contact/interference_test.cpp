@@ -94,7 +94,7 @@ TEST_P(InterferenceTest, ShaftInHoleOfEqualRadiusIsNotInterference) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AnalyticAndMesh, InterferenceTest, ::testing::Values(true, false),
-                         [](const auto& info) { return info.param ? "analytic" : "mesh"; });
+                         [](const auto& p) { return p.param ? "analytic" : "mesh"; });
 
 }  // namespace
 }  // namespace grasp::test

@@ -129,7 +129,7 @@ TEST_P(PlanarTest, CubeBridgingAHoleTouchesTheRing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AnalyticAndMesh, PlanarTest, ::testing::Values(true, false),
-                         [](const auto& info) { return info.param ? "analytic" : "mesh"; });
+                         [](const auto& p) { return p.param ? "analytic" : "mesh"; });
 
 }  // namespace
 }  // namespace grasp::test

@@ -7,6 +7,7 @@
 
 #include "grasp/geom/bvh.h"
 #include "grasp/geom/mesh.h"
+#include "grasp/geom/surface.h"
 #include "grasp/model/assembly.h"
 
 namespace grasp::detail {
@@ -30,6 +31,16 @@ struct PartFeatures {
 
 // True when the part's face is planar, and then its plane.
 [[nodiscard]] const PlanarSurface* planar(const Part& part, int face);
+
+// In-plane frame of a planar face: u, v orthonormal with u × v = normal.
+struct PlaneFrame {
+  Vec3 origin, normal, u, v;
+  explicit PlaneFrame(const PlanarSurface& plane);
+  [[nodiscard]] Vec2 project(const Vec3& p) const { return {u.dot(p - origin), v.dot(p - origin)}; }
+  [[nodiscard]] Vec3 lift(const Vec2& q) const { return origin + q.x() * u + q.y() * v; }
+  // Triangle t of the mesh projected into the frame, counter-clockwise.
+  [[nodiscard]] Polygon2 triangle(const TriangleMesh& mesh, int t) const;
+};
 
 // Edge of a triangle pair common to both faces, as indices into MeshTopology::edges().
 [[nodiscard]] int triangle_edge(const PartFeatures& f, int triangle, int slot);
