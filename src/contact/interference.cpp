@@ -253,7 +253,11 @@ std::vector<Interference> find_interferences(const Assembly& assembly,
   });
   std::sort(candidates.begin(), candidates.end());
   std::vector<Interference> result;
+  std::size_t done = 0;
   for (const auto& [i, j] : candidates) {
+    if (options.progress && ++done % 64 == 0) {
+      options.progress(static_cast<double>(done) / static_cast<double>(candidates.size()));
+    }
     const detail::PartFeatures& fa = features[i];
     const detail::PartFeatures& fb = features[j];
     const double threshold = tol + fa.deflection + fb.deflection;
@@ -274,6 +278,7 @@ std::vector<Interference> find_interferences(const Assembly& assembly,
     }
     if (depth > threshold) result.push_back({i, j, depth});
   }
+  if (options.progress) options.progress(1.0);
   return result;
 }
 
