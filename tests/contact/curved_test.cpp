@@ -105,6 +105,11 @@ TEST(Cylindrical, FigA3aPatchesOnOneCylinderThatDoNotOverlapAreNoContact) {
     EXPECT_EQ(count_type(l, ContactType::threaded), 0);
   }
   EXPECT_TRUE(g.links.empty());
+  // As meshes: the facets of the two halves face each other nowhere; the lines where they meet
+  // are aligned convex edges, which are not contacts.
+  EXPECT_TRUE(graph_of({as_mesh(make_tube("shaft", half_shaft)),
+                        as_mesh(make_tube("collar", half_collar))})
+                  .links.empty());
 }
 
 TEST(Cylindrical, PartialCradleKeepsItsOpenSide) {
@@ -220,12 +225,15 @@ TEST(CylinderPlane, FacetedShaftLyingOnABoxIsAnEdgeContact) {
 }
 
 TEST(CylinderPlane, FigA3bCurvedSideFacingAwayIsNoContact) {
-  // Half a shaft whose curved side faces up (angles 0..π from +z about +x: through −y... it covers
-  // the upper half), its axis at height r above the box: the thesis' rule (axis parallel to the
-  // plane, at distance r, projecting into the face) reports a contact; nothing touches.
+  // Half a shaft whose curved side faces up (angles −π/2..π/2 from +z about +x: the upper half),
+  // its axis at height r above the box: the thesis' rule (axis parallel to the plane, at
+  // distance r, projecting into the face) reports a contact; nothing touches.
   const ConnectionGraph g = graph_of(
       {make_box("box", {0, 0, 0}, {2, 1, 1}), make_tube("half", lying_shaft(0, 2, 2, -kPi / 2, kPi))});
   EXPECT_TRUE(g.links.empty());
+  EXPECT_TRUE(graph_of({as_mesh(make_box("box", {0, 0, 0}, {2, 1, 1})),
+                        as_mesh(make_tube("half", lying_shaft(0, 2, 2, -kPi / 2, kPi)))})
+                  .links.empty());
 }
 
 TEST(CylinderPlane, LineBeyondTheFaceIsNoContact) {
