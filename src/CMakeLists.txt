@@ -58,6 +58,13 @@ target_link_libraries(grasp_report PUBLIC grasp::contact nlohmann_json::nlohmann
                       PRIVATE grasp_warnings)
 add_library(grasp::report ALIAS grasp_report)
 
+# Modules of the sequencer (motion, sweep, plan) are added by their own CMakeLists.txt.
+foreach(module motion sweep plan)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+
 add_library(grasp_core INTERFACE)
 target_link_libraries(grasp_core INTERFACE grasp::geom grasp::model grasp::io grasp::contact
                       grasp::report)

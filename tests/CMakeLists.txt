@@ -46,3 +46,9 @@ grasp_test(grasp_cli_tests
   apps/cli_test.cpp
 )
 add_dependencies(grasp_cli_tests grasp)
+
+foreach(module motion sweep plan)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
