@@ -1,0 +1,107 @@
+// VALID-MOTION and sweep caching (thesis §3.4.2): does a set of parts, moving along a
+// translation or a twist to infinity, collide with the parts that stand still?
+//
+//   grasp::Sweeper sweeper(assembly);                       // tolerance: docs/tolerances.md
+//   grasp::PartSet moving(n);  moving.insert(cargo);
+//   grasp::SweepResult r = sweeper.valid_motion(moving, moving.complement(),
+//                                               grasp::SweepMotion::translation({0, 0, 1}));
+//   if (!r.free()) for (auto [i, j] : r.blocking) { /* still part j blocks moving part i */ }
+//   sweeper.stats().hits;                                   // part-pair results reused
+//
+// Translations are decided exactly (up to the length tolerance): a still triangle B blocks a
+// moving triangle A along d iff their projections onto the plane ⟂ d overlap with positive area
+// and B lies ahead of A along d by more than the tolerance somewhere in the overlap.
+// Twists (rotations, screws) use the thesis' rotational closure: the moving part is replaced by
+// the solid it sweeps over a full turn about the axis, and that solid is translated along the
+// axis in the direction of advance. This is exact for parts turning inside coaxial surfaces
+// (a screw in its nut) and conservative elsewhere (it ignores the sense of rotation).
+// Cost of one part pair: a BVH over the still part's m triangles in O(m log m), then
+// O(log m + k) per moving triangle for its k candidates; never all triangle pairs. Each
+// (moving part, still part, motion) triple is computed once and then cached (PREVIOUS-SWEEPS).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "grasp/model/assembly.h"
+#include "grasp/model/error.h"
+#include "grasp/model/part_set.h"
+
+namespace grasp {
+
+// A motion to infinity. A translation moves every point by s·direction, s from 0 to ∞.
+// A twist turns about the line through axis_point along unit axis, right-handed, while advancing
+// along the axis by pitch (length per radian) per radian turned; the twist continues to infinity
+// in the direction sign(pitch)·axis. pitch = 0 is a pure rotation (a full turn, no advance).
+struct SweepMotion {
+  enum class Kind { translation, twist };
+  Kind kind = Kind::translation;
+  Vec3 direction = Vec3::UnitZ();  // translation: unit direction
+  Vec3 axis_point = Vec3::Zero();  // twist: a point on the axis
+  Vec3 axis = Vec3::UnitZ();       // twist: unit axis
+  double pitch = 0.0;              // twist: advance per radian (signed)
+
+  static SweepMotion translation(const Vec3& direction);
+  static SweepMotion twist(const Vec3& axis_point, const Vec3& axis, double pitch);
+  static SweepMotion rotation(const Vec3& axis_point, const Vec3& axis) {
+    return twist(axis_point, axis, 0.0);
+  }
+  // Exact comparison (the cache key of PREVIOUS-SWEEPS is the motion as given).
+  friend bool operator<(const SweepMotion& a, const SweepMotion& b);
+  friend bool operator==(const SweepMotion& a, const SweepMotion& b);
+};
+
+struct SweepOptions {
+  // Length tolerance L; 0 means the default of docs/tolerances.md (1e-6 × the assembly's
+  // bounding-box diagonal). A pair of parts uses L + both parts' mesh_deflection, so a faceted
+  // shaft slides out of a faceted hole of the same radius.
+  double tolerance = 0.0;
+};
+
+// Moving part `moving` is blocked by still part `still` along the motion (an arc of the
+// directional blocking graph, DESIGN.md).
+struct BlockingPair {
+  int moving = -1;
+  int still = -1;
+  friend bool operator==(const BlockingPair&, const BlockingPair&) = default;
+};
+
+struct SweepResult {
+  // Every blocked pair (moving ∈ S, still ∈ T), ordered by moving part, then still part.
+  std::vector<BlockingPair> blocking;
+  [[nodiscard]] bool free() const { return blocking.empty(); }
+};
+
+struct SweepCacheStats {
+  std::int64_t hits = 0;    // part-pair results found in PREVIOUS-SWEEPS
+  std::int64_t misses = 0;  // part-pair sweeps computed (and then stored)
+};
+
+// VALID-MOTION with the PREVIOUS-SWEEPS cache over one assembly (which must outlive it).
+// Not thread-safe (the cache is mutated by const-looking queries).
+class Sweeper {
+ public:
+  explicit Sweeper(const Assembly& assembly, const SweepOptions& options = {});
+
+  // S moving along `motion` against T still; S and T must be disjoint sets of this assembly
+  // (throws grasp::Error otherwise, or for a zero direction/axis).
+  [[nodiscard]] SweepResult valid_motion(const PartSet& moving, const PartSet& still,
+                                         const SweepMotion& motion);
+  // One part against one part, through the cache.
+  [[nodiscard]] bool blocks(int moving, int still, const SweepMotion& motion);
+
+  [[nodiscard]] const SweepCacheStats& stats() const { return stats_; }
+  [[nodiscard]] double tolerance() const { return tolerance_; }
+  void clear_cache();
+
+ private:
+  const Assembly* assembly_;
+  double tolerance_;
+  SweepCacheStats stats_;
+  std::map<std::tuple<int, int, SweepMotion>, bool> previous_sweeps_;
+};
+
+}  // namespace grasp

@@ -1,0 +1,60 @@
+#include "grasp/motion/useful_directions.h"
+
+#include <cmath>
+
+namespace grasp {
+
+std::vector<Vec3> useful_directions(const TranslationCone& cone, const std::vector<Vec3>& edges,
+                                    const FreedomOptions& options) {
+  const double cos_tol = std::cos(options.angular_tolerance);
+  std::vector<Vec3> out;
+  auto add = [&](const Vec3& d) {
+    const double n = d.norm();
+    if (n <= 1e-12) return;
+    const Vec3 u = d / n;
+    for (const Vec3& o : out) {
+      if (o.dot(u) >= cos_tol) return;
+    }
+    out.push_back(u);
+  };
+  if (!cone.rays.empty()) {
+    Vec3 sum = Vec3::Zero();
+    for (const Vec3& r : cone.rays) sum += r;
+    add(sum);
+  }
+  for (const Vec3& r : cone.rays) add(r);
+  // An edge direction counts as in the cone when it satisfies every merged normal to within the
+  // angular tolerance (it slides along the contact planes it lies in).
+  const double eps = std::sin(options.angular_tolerance);
+  for (const Vec3& e : edges) {
+    for (const Vec3& d : {Vec3(e), Vec3(-e)}) {
+      if (d.norm() > 1e-12 && cone.contains(d, eps)) add(d);
+    }
+  }
+  for (const Vec3& l : cone.lineality) {
+    add(l);
+    add(-l);
+  }
+  if (cone.kind == TranslationCone::Kind::full) {
+    for (int i = 0; i < 3; ++i) {
+      add(Vec3::Unit(i));
+      add(-Vec3::Unit(i));
+    }
+  }
+  return out;
+}
+
+std::vector<Vec3> useful_directions(const ConnectionGraph& g, const PartSet& s,
+                                    const TranslationCone& cone, const FreedomOptions& options) {
+  std::vector<Vec3> edges;
+  for (const BoundaryContact& b : boundary_contacts(g, s)) {
+    const Contact& c = *b.contact;
+    if (c.type != ContactType::planar || c.points.size() < 2) continue;
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+      edges.push_back(c.points[(i + 1) % c.points.size()] - c.points[i]);
+    }
+  }
+  return useful_directions(cone, edges, options);
+}
+
+}  // namespace grasp

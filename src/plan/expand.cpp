@@ -1,0 +1,118 @@
+#include "grasp/plan/expand.h"
+
+#include <unordered_map>
+#include <utility>
+
+#include "grasp/model/error.h"
+
+namespace grasp {
+
+namespace {
+
+class Expander {
+ public:
+  Expander(const ConnectionGraph& graph, Decomposer& decomposer, const ExpandRequest& request,
+           ExpandResult& result)
+      : graph_(graph), decomposer_(decomposer), request_(request), r_(result) {
+    rq_ = request.decompose;
+    rq_.interrupt = request.interrupt;
+  }
+
+  // EXPAND(A) of fig. 3.7: every feasible partitioning becomes an arc, both children expanded.
+  void full(int node) {
+    if (stopped_ || !expanded_.emplace(node, true).second) return;
+    if (r_.graph.node(node).size() < 2) return;
+    const PartSet parts = r_.graph.node(node);  // copy: add_node may reallocate
+    DecomposeResult d = decompose(parts);
+    if (stopped_) return;
+    for (FeasiblePartition& f : d.feasible) {
+      const int m = r_.graph.add_node(f.moving);
+      const int s = r_.graph.add_node(f.still);
+      r_.graph.add_arc(node, m, s, std::move(f.motion));
+      full(m);
+      full(s);
+      if (stopped_) return;
+    }
+  }
+
+  // Depth-first search for one AND-tree below `parts`; adds only the tree's nodes and arcs.
+  // Returns the node index, or -1 when `parts` has no complete tree (remembered).
+  int one(const PartSet& parts) {
+    if (parts.size() == 1) return r_.graph.add_node(parts);
+    if (const auto it = solved_.find(parts); it != solved_.end()) return it->second;
+    if (failed_.count(parts) != 0 || stopped_) return -1;
+    DecomposeResult d = decompose(parts);
+    for (FeasiblePartition& f : d.feasible) {
+      if (stopped_) return -1;
+      const int m = one(f.moving);
+      if (m < 0) continue;
+      const int s = one(f.still);
+      if (s < 0) continue;
+      const int node = r_.graph.add_node(parts);
+      r_.graph.add_arc(node, m, s, std::move(f.motion));
+      solved_.emplace(parts, node);
+      return node;
+    }
+    if (!stopped_) failed_.emplace(parts, true);
+    return -1;
+  }
+
+ private:
+  DecomposeResult decompose(const PartSet& parts) {
+    if (request_.interrupt.triggered()) {
+      stop();
+      return {};
+    }
+    DecomposeResult d = decomposer_.decompose(graph_, parts, rq_);
+    ++r_.stats.nodes_expanded;
+    r_.stats.candidates += d.stats.candidates;
+    for (std::string& w : d.warnings) r_.warnings.push_back(std::move(w));
+    if (d.interrupted) stop();
+    if (request_.progress)
+      request_.progress({r_.stats.nodes_expanded, r_.graph.node_count(), r_.graph.arc_count()});
+    return d;
+  }
+  void stop() {
+    stopped_ = true;
+    r_.status = ExpandStatus::interrupted;
+    r_.reason = "stopped by the deadline or cancel request";
+  }
+
+ public:
+  bool stopped_ = false;
+
+ private:
+  const ConnectionGraph& graph_;
+  Decomposer& decomposer_;
+  const ExpandRequest& request_;
+  DecomposeRequest rq_;
+  ExpandResult& r_;
+  std::unordered_map<int, bool> expanded_;
+  std::unordered_map<PartSet, bool, PartSetHash> failed_;
+  std::unordered_map<PartSet, int, PartSetHash> solved_;
+};
+
+}  // namespace
+
+ExpandResult expand(const ConnectionGraph& graph, Decomposer& decomposer,
+                    const ExpandRequest& request) {
+  if (graph.part_count < 1) throw Error("expand: the assembly has no parts");
+  if (request.decompose.separability == nullptr)
+    throw Error("expand: the request has no separability test");
+  ExpandResult r;
+  const PartSet whole = PartSet::all(graph.part_count);
+  r.graph = AndOrGraph(whole);
+  Expander e(graph, decomposer, request, r);
+  if (request.mode == GraphMode::full) {
+    e.full(0);
+  } else if (graph.part_count > 1) {
+    const int root = e.one(whole);  // node 0 already holds `whole`, so add_node returns 0
+    if (root < 0 && !e.stopped_) {
+      r.status = ExpandStatus::no_sequence;
+      r.reason = "no feasible disassembly tree: some subassembly cannot be taken apart";
+    }
+  }
+  return r;
+}
+
+}  // namespace grasp

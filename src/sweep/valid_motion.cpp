@@ -1,0 +1,99 @@
+// VALID-MOTION over part sets and the PREVIOUS-SWEEPS cache (thesis §3.4.2).
+#include "grasp/sweep/valid_motion.h"
+
+#include <cmath>
+#include <string>
+
+#include "grasp/model/error.h"
+#include "sweep/detail/part_sweep.h"
+
+namespace grasp {
+namespace {
+
+Vec3 unit(const Vec3& v, const char* what) {
+  const double n = v.norm();
+  if (!(n > 0.0) || !std::isfinite(n))
+    throw Error(std::string("sweep: zero or non-finite ") + what);
+  return v / n;
+}
+
+auto key(const SweepMotion& m) {
+  return std::make_tuple(static_cast<int>(m.kind), m.direction.x(), m.direction.y(),
+                         m.direction.z(), m.axis_point.x(), m.axis_point.y(), m.axis_point.z(),
+                         m.axis.x(), m.axis.y(), m.axis.z(), m.pitch);
+}
+
+}  // namespace
+
+SweepMotion SweepMotion::translation(const Vec3& direction) {
+  SweepMotion m;
+  m.kind = Kind::translation;
+  m.direction = unit(direction, "translation direction");
+  return m;
+}
+
+SweepMotion SweepMotion::twist(const Vec3& axis_point, const Vec3& axis, double pitch) {
+  SweepMotion m;
+  m.kind = Kind::twist;
+  m.axis_point = axis_point;
+  m.axis = unit(axis, "twist axis");
+  if (!std::isfinite(pitch)) throw Error("sweep: non-finite twist pitch");
+  m.pitch = pitch;
+  return m;
+}
+
+bool operator<(const SweepMotion& a, const SweepMotion& b) { return key(a) < key(b); }
+bool operator==(const SweepMotion& a, const SweepMotion& b) { return key(a) == key(b); }
+
+Sweeper::Sweeper(const Assembly& assembly, const SweepOptions& options)
+    : assembly_(&assembly),
+      tolerance_(options.tolerance > 0.0 ? options.tolerance
+                                         : 1e-6 * assembly.bounding_box().diagonal()) {
+  if (options.tolerance < 0.0 || !std::isfinite(options.tolerance))
+    throw Error(assembly.source, "sweep: negative or non-finite tolerance");
+}
+
+bool Sweeper::blocks(int moving, int still, const SweepMotion& motion) {
+  const int n = static_cast<int>(assembly_->parts.size());
+  if (moving < 0 || moving >= n || still < 0 || still >= n || moving == still)
+    throw Error(assembly_->source, "sweep: bad part pair (" + std::to_string(moving) + ", " +
+                                       std::to_string(still) + ")");
+  auto k = std::make_tuple(moving, still, motion);
+  if (auto it = previous_sweeps_.find(k); it != previous_sweeps_.end()) {
+    ++stats_.hits;
+    return it->second;
+  }
+  ++stats_.misses;
+  const Part& a = assembly_->parts[moving];
+  const Part& b = assembly_->parts[still];
+  const double tol = tolerance_ + a.mesh_deflection + b.mesh_deflection;
+  const bool blocked = motion.kind == SweepMotion::Kind::translation
+                           ? sweep_detail::translation_blocks(a.mesh, b.mesh, motion.direction, tol)
+                           : sweep_detail::twist_blocks(a.mesh, b.mesh, motion.axis_point,
+                                                        motion.axis, motion.pitch, tol);
+  previous_sweeps_.emplace(std::move(k), blocked);
+  return blocked;
+}
+
+SweepResult Sweeper::valid_motion(const PartSet& moving, const PartSet& still,
+                                  const SweepMotion& motion) {
+  const int n = static_cast<int>(assembly_->parts.size());
+  if (moving.universe() != n || still.universe() != n)
+    throw Error(assembly_->source, "sweep: part set of another assembly");
+  PartSet both = moving;
+  both &= still;
+  if (!both.empty()) throw Error(assembly_->source, "sweep: moving and still sets overlap");
+  SweepResult result;
+  const std::vector<int> still_parts = still.members();
+  for (int i : moving.members())
+    for (int j : still_parts)
+      if (blocks(i, j, motion)) result.blocking.push_back({i, j});
+  return result;
+}
+
+void Sweeper::clear_cache() {
+  previous_sweeps_.clear();
+  stats_ = {};
+}
+
+}  // namespace grasp

@@ -1,0 +1,7 @@
+grasp_test(grasp_motion_tests
+  twist_test.cpp
+  translation_cone_test.cpp
+  twist_cone_test.cpp
+  useful_directions_test.cpp
+)
+target_link_libraries(grasp_motion_tests PRIVATE grasp::motion)

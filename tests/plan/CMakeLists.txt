@@ -1,0 +1,8 @@
+grasp_test(grasp_plan_tests
+  and_or_graph_test.cpp
+  partitionings_test.cpp
+  decomposer_test.cpp
+  expand_test.cpp
+  path_planner_test.cpp
+)
+target_link_libraries(grasp_plan_tests PRIVATE grasp::plan)

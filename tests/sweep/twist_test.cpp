@@ -1,0 +1,139 @@
+// Twists by rotational closure (thesis §3.4.2): screws leaving nuts, latches turning.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "grasp/io/load.h"
+#include "grasp/sweep/valid_motion.h"
+#include "support/solids.h"
+
+namespace grasp {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double sag(double r, int segments) { return r * (1 - std::cos(kPi / segments)); }
+
+Part tube(const std::string& name, double r_in, double r_out, double z0, double height,
+          int segments, double phase = 0.0) {
+  test::TubeSpec spec;
+  spec.base = Vec3(0, 0, z0);
+  spec.r_in = r_in;
+  spec.r_out = r_out;
+  spec.height = height;
+  spec.segments = segments;
+  spec.ref = Vec3(std::cos(phase), std::sin(phase), 0);
+  Part p = test::make_tube(name, spec);
+  p.mesh_deflection = sag(r_out, segments);
+  return p;
+}
+
+// A nut z ∈ [0, 5] with a hole of radius 3; a screw whose shank fills the hole and whose head
+// rests on the nut's top. `wing` gives the screw a bar head x ∈ [-5, 5], y ∈ [-1, 1] instead
+// of a round one of radius 6.
+Assembly screw_in_nut(bool wing) {
+  Part nut = tube("nut", 3, 8, 0, 5, 48);
+  Part screw = tube("screw", 0, 3, 0, 5, 40, 0.05);
+  const Part head =
+      wing ? test::make_box("head", {-5, -1, 5}, {5, 1, 7}) : tube("head", 0, 6, 5, 2, 40);
+  screw.mesh.append(head.mesh);
+  screw.mesh_deflection = std::max(screw.mesh_deflection, sag(6, 40));
+  return test::make_assembly({nut, screw});
+}
+
+PartSet single(int n, int i) {
+  PartSet s(n);
+  s.insert(i);
+  return s;
+}
+
+const double kUnscrew = 1.0 / (2 * kPi);  // 1 mm per turn, advancing toward +z
+
+TEST(TwistSweep, ScrewUnscrewsFromNut) {
+  for (bool wing : {false, true}) {
+    Assembly a = screw_in_nut(wing);
+    Sweeper s(a);
+    EXPECT_FALSE(s.blocks(1, 0, SweepMotion::twist({0, 0, 0}, {0, 0, 1}, kUnscrew))) << wing;
+    // Screwing in drives the head into the nut.
+    EXPECT_TRUE(s.blocks(1, 0, SweepMotion::twist({0, 0, 0}, {0, 0, 1}, -kUnscrew))) << wing;
+    // The same advance expressed with the reversed axis and pitch is the same motion.
+    EXPECT_FALSE(s.blocks(1, 0, SweepMotion::twist({0, 0, 0}, {0, 0, -1}, -kUnscrew))) << wing;
+    // Turning in place about an axis off the screw's own sweeps the shank through the nut.
+    EXPECT_TRUE(s.blocks(1, 0, SweepMotion::twist({1, 0, 0}, {0, 0, 1}, kUnscrew))) << wing;
+  }
+}
+
+TEST(TwistSweep, WingHeadPathMustBeClear) {
+  // A bracket above the nut, beside the wing's bar: the straight pull clears it, the turning
+  // wing (reach √26 ≈ 5.1) sweeps through it; a bracket beyond the reach blocks neither.
+  for (double x0 : {-1.0, 6.0}) {
+    Assembly a = screw_in_nut(true);
+    a.parts.push_back(test::make_box("bracket", {x0, 3, 9}, {x0 + 2, 4, 10}));
+    Sweeper s(a);
+    PartSet screw = single(3, 1);
+    const SweepResult twist = s.valid_motion(screw, screw.complement(),
+                                             SweepMotion::twist({0, 0, 0}, {0, 0, 1}, kUnscrew));
+    const SweepResult pull =
+        s.valid_motion(screw, screw.complement(), SweepMotion::translation({0, 0, 1}));
+    EXPECT_TRUE(pull.free()) << x0;
+    if (x0 < 0) {
+      ASSERT_EQ(twist.blocking.size(), 1U);
+      EXPECT_EQ(twist.blocking[0], (BlockingPair{1, 2}));
+    } else {
+      EXPECT_TRUE(twist.free());
+    }
+  }
+}
+
+TEST(TwistSweep, LatchRotation) {
+  // A latch bar x ∈ [0, 10] turning about the z axis, lying on a plate.
+  const Part latch = test::make_box("latch", {0, -1, 0}, {10, 1, 1});
+  const Part plate = test::make_box("plate", {-20, -20, -1}, {20, 20, 0});
+  const Part near_stop = test::make_box("stop", {2, 3, 0}, {4, 4, 1});
+  const Part far_stop = test::make_box("far", {11, 3, 0}, {12, 4, 1});
+  const Part cover = test::make_box("cover", {-20, -20, 1}, {20, 20, 2});
+  Assembly a = test::make_assembly({latch, plate, near_stop, far_stop, cover});
+  Sweeper s(a);
+  const SweepMotion turn = SweepMotion::rotation({0, 0, 0}, {0, 0, 1});
+  EXPECT_FALSE(s.blocks(0, 1, turn));  // the plate it lies on, touching across the axis' normal
+  EXPECT_FALSE(s.blocks(0, 4, turn));  // the cover touching its top
+  EXPECT_TRUE(s.blocks(0, 2, turn));   // a stop inside the circle it sweeps
+  EXPECT_FALSE(s.blocks(0, 3, turn));  // a stop beyond its reach √101
+  // By translation the near stop is not in the way upwards, the cover is.
+  EXPECT_FALSE(s.blocks(0, 2, SweepMotion::translation({0, 0, 1})));
+  EXPECT_TRUE(s.blocks(0, 4, SweepMotion::translation({0, 0, 1})));
+  // Rotating about the x axis (through the bar) hits the plate and the cover.
+  const SweepMotion roll = SweepMotion::rotation({0, 0, 0.5}, {1, 0, 0});
+  EXPECT_TRUE(s.blocks(0, 1, roll));
+  EXPECT_TRUE(s.blocks(0, 4, roll));
+}
+
+TEST(TwistSweep, CrateScrewsUnscrew) {
+  // Thesis fig. 1.1: each screw runs along x through the lid's left plate into the box floor,
+  // its head outside at x ∈ [-15, -10]. Unscrewing (advance toward -x) is free; screwing in
+  // runs the shank into the bottom of its hole in the box, the head into the lid, and the head
+  // (reaching z = 11) on to the cargo standing on the floor at z = 10.
+  const Assembly crate =
+      load_assembly(std::string(GRASP_DATA_DIR) + "/assemblies/crate.grasp.json").assembly;
+  const int n = static_cast<int>(crate.parts.size());
+  const int box = crate.find_part("box");
+  Sweeper s(crate);
+  for (const char* name : {"screw1", "screw2"}) {
+    const int screw = crate.find_part(name);
+    ASSERT_GE(screw, 0);
+    const double y = name[5] == '1' ? 15 : 45;
+    const PartSet moving = single(n, screw);
+    const SweepResult out = s.valid_motion(moving, moving.complement(),
+                                           SweepMotion::twist({0, y, 5}, {-1, 0, 0}, kUnscrew));
+    EXPECT_TRUE(out.free()) << name;
+    const SweepResult in = s.valid_motion(moving, moving.complement(),
+                                          SweepMotion::twist({0, y, 5}, {-1, 0, 0}, -kUnscrew));
+    ASSERT_EQ(in.blocking.size(), 3U) << name;
+    EXPECT_EQ(in.blocking[0], (BlockingPair{screw, box}));
+    EXPECT_EQ(in.blocking[1], (BlockingPair{screw, crate.find_part("cargo")}));
+    EXPECT_EQ(in.blocking[2], (BlockingPair{screw, crate.find_part("lid")}));
+  }
+}
+
+}  // namespace
+}  // namespace grasp
