@@ -11,6 +11,12 @@ PartSet PartSet::all(int universe) {
   return s;
 }
 
+PartSet PartSet::of(int universe, std::initializer_list<int> members) {
+  PartSet s(universe);
+  for (int i : members) s.insert(i);
+  return s;
+}
+
 int PartSet::size() const {
   int n = 0;
   for (auto w : words_) n += std::popcount(w);

@@ -28,6 +28,13 @@ TEST(PartSet, BasicsAcrossWordBoundaries) {
   EXPECT_EQ(d, c);
 }
 
+TEST(PartSet, OfListsItsMembers) {
+  const PartSet s = PartSet::of(70, {69, 3, 3});
+  EXPECT_EQ(s.universe(), 70);
+  EXPECT_EQ(s.members(), (std::vector<int>{3, 69}));
+  EXPECT_TRUE(PartSet::of(4, {}).empty());
+}
+
 TEST(Names, DuplicatesGetSuffixes) {
   std::vector<Part> parts(4);
   parts[0].name = "bolt";

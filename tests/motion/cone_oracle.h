@@ -10,8 +10,18 @@
 
 #include "grasp/contact/connection_graph.h"
 #include "grasp/geom/types.h"
+#include "support/solids.h"
 
 namespace grasp::test {
+
+// The ring (r 1..3, 2 long, along +z from the origin) that the shaft tests put a shaft through.
+inline TubeSpec ring_spec() {
+  TubeSpec ring;
+  ring.r_in = 1.0;
+  ring.r_out = 3.0;
+  ring.height = 2.0;
+  return ring;
+}
 
 // d ∈ span(lineality) + cone(rays), the rays orthogonal to the lineality.
 inline bool in_generated_cone(const Vec3& d, const std::vector<Vec3>& lineality,

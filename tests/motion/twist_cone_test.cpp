@@ -4,18 +4,13 @@
 #include "contact/contact_test_util.h"
 #include "grasp/io/load.h"
 #include "grasp/motion/local_freedom.h"
+#include "motion/cone_oracle.h"
 
 namespace grasp {
 namespace {
 
 using test::make_box;
 using test::make_tube;
-
-PartSet only(int universe, int part) {
-  PartSet s(universe);
-  s.insert(part);
-  return s;
-}
 
 // Whether the twist lies in the span of the (orthonormal) lineality basis.
 bool in_span(const std::vector<Twist>& basis, const Twist& t) {
@@ -43,21 +38,13 @@ void expect_generators_allowed(const std::vector<PointPlaneConstraint>& cs, cons
   }
 }
 
-test::TubeSpec ring_spec() {
-  test::TubeSpec ring;
-  ring.r_in = 1.0;
-  ring.r_out = 3.0;
-  ring.height = 2.0;
-  return ring;
-}
-
 TEST(TwistCone, ShaftInAHoleSlidesAndTurnsAboutItsAxis) {
   test::TubeSpec shaft;
   shaft.base = {0, 0, -1};
   shaft.height = 4.0;
-  const Assembly a = test::make_assembly({make_tube("ring", ring_spec()), make_tube("shaft", shaft)});
+  const Assembly a = test::make_assembly({make_tube("ring", test::ring_spec()), make_tube("shaft", shaft)});
   const ConnectionGraph g = complete_assembly(a);
-  const PartSet s = only(2, 1);
+  const PartSet s = PartSet::of(2, {1});
   const Twist slide = Twist::translation(Vec3::UnitZ());
   const Twist turn = Twist::rotation(Vec3::Zero(), Vec3::UnitZ());
   for (bool special : {true, false}) {
@@ -92,7 +79,7 @@ TEST(TwistCone, ThreadedPegOnlyUnscrews) {
   const Assembly a = load_assembly(GRASP_DATA_DIR "/assemblies/simple.grasp.json").assembly;
   const ConnectionGraph g = complete_assembly(a);
   const int peg = a.find_part("peg");
-  const PartSet s = only(static_cast<int>(a.parts.size()), peg);
+  const PartSet s = PartSet::of(static_cast<int>(a.parts.size()), {peg});
   const TwistCone f = twist_freedom(g, s);
   EXPECT_EQ(f.method, TwistCone::Method::restricted);
   EXPECT_TRUE(f.lineality.empty());
@@ -120,7 +107,7 @@ TEST(TwistCone, ThreadedPegOnlyUnscrews) {
 TEST(TwistCone, BlockOnATableMovesInThePlaneAndLifts) {
   const ConnectionGraph g = test::graph_of({make_box("table", {-2, -2, -1}, {3, 3, 0}),
                                             make_box("block", {0, 0, 0}, {1, 1, 1})});
-  const PartSet s = only(2, 1);
+  const PartSet s = PartSet::of(2, {1});
   const TwistCone f = twist_freedom(g, s);
   EXPECT_EQ(f.method, TwistCone::Method::general);
   // Planar motions slide on the table: x and y translation, rotation about z (anywhere).
@@ -147,7 +134,7 @@ TEST(TwistCone, BlockOnATableMovesInThePlaneAndLifts) {
 }
 
 TEST(TwistCone, TwoNonParallelShaftsAreFixed) {
-  test::TubeSpec ring_x = ring_spec();
+  test::TubeSpec ring_x = test::ring_spec();
   ring_x.base = {10, 0, 0};
   ring_x.axis = Vec3::UnitX();
   ring_x.ref = Vec3::UnitY();
@@ -158,7 +145,7 @@ TEST(TwistCone, TwoNonParallelShaftsAreFixed) {
   shaft_x.base = {9, 0, 0};
   shaft_x.axis = Vec3::UnitX();
   shaft_x.ref = Vec3::UnitY();
-  const ConnectionGraph g = test::graph_of({make_tube("ring_z", ring_spec()), make_tube("ring_x", ring_x),
+  const ConnectionGraph g = test::graph_of({make_tube("ring_z", test::ring_spec()), make_tube("ring_x", ring_x),
                                             make_tube("shaft_z", shaft_z), make_tube("shaft_x", shaft_x)});
   PartSet s(4);
   s.insert(2);
@@ -167,7 +154,7 @@ TEST(TwistCone, TwoNonParallelShaftsAreFixed) {
   EXPECT_EQ(f.method, TwistCone::Method::fixed_by_axes);
   EXPECT_TRUE(f.fixed());
   // Each shaft alone still slides in its ring.
-  EXPECT_EQ(twist_freedom(g, only(4, 2)).lineality.size(), 2U);
+  EXPECT_EQ(twist_freedom(g, PartSet::of(4, {2})).lineality.size(), 2U);
 }
 
 }  // namespace

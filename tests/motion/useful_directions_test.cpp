@@ -11,12 +11,6 @@ namespace {
 
 using test::make_box;
 
-PartSet only(int universe, int part) {
-  PartSet s(universe);
-  s.insert(part);
-  return s;
-}
-
 bool has(const std::vector<Vec3>& ds, const Vec3& d) {
   return std::any_of(ds.begin(), ds.end(), [&](const Vec3& u) { return u.dot(d) > 1 - 1e-9; });
 }
@@ -32,7 +26,7 @@ void expect_unit_distinct_in_cone(const std::vector<Vec3>& ds, const Translation
 TEST(UsefulDirections, HalfSpaceGivesItsNormalAndTheFourInPlaneAxes) {
   const ConnectionGraph g = test::graph_of({make_box("slab", {-2, -2, -1}, {3, 3, 0}),
                                             make_box("cube", {0, 0, 0}, {1, 1, 1})});
-  const PartSet s = only(2, 1);
+  const PartSet s = PartSet::of(2, {1});
   const TranslationCone t = translational_freedom(g, s);
   const std::vector<Vec3> ds = useful_directions(g, s, t);
   ASSERT_EQ(ds.size(), 5U);
@@ -49,7 +43,7 @@ TEST(UsefulDirections, CornerGivesCentreAndEdges) {
                                             make_box("wall_x", {-1, 0, 0}, {0, 3, 3}),
                                             make_box("wall_y", {0, -1, 0}, {3, 0, 3}),
                                             make_box("cube", {0, 0, 0}, {1, 1, 1})});
-  const PartSet s = only(4, 3);
+  const PartSet s = PartSet::of(4, {3});
   const std::vector<Vec3> ds = useful_directions(g, s, translational_freedom(g, s));
   ASSERT_EQ(ds.size(), 4U);
   EXPECT_TRUE(ds[0].isApprox(Vec3(1, 1, 1).normalized()));
@@ -59,7 +53,7 @@ TEST(UsefulDirections, CornerGivesCentreAndEdges) {
 TEST(UsefulDirections, CrateCargoGivesUpLeftAndBetween) {
   const Assembly a = load_assembly(GRASP_DATA_DIR "/assemblies/crate.grasp.json").assembly;
   const ConnectionGraph g = complete_assembly(a);
-  const PartSet s = only(static_cast<int>(a.parts.size()), a.find_part("cargo"));
+  const PartSet s = PartSet::of(static_cast<int>(a.parts.size()), {a.find_part("cargo")});
   const TranslationCone t = translational_freedom(g, s);
   const std::vector<Vec3> ds = useful_directions(g, s, t);
   // Every axis direction in the cone {y = 0, z ≥ 0, x ≤ 0} (the requirement), and the

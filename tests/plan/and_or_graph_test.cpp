@@ -9,24 +9,18 @@
 namespace grasp {
 namespace {
 
-PartSet parts(int n, std::initializer_list<int> members) {
-  PartSet s(n);
-  for (int i : members) s.insert(i);
-  return s;
-}
-
 TEST(AndOrGraph, NodesAreMemoisedAndArcsChecked) {
   AndOrGraph g(PartSet::all(3));
   EXPECT_EQ(g.node_count(), 1);
   EXPECT_EQ(g.find(PartSet::all(3)), 0);
-  const int a = g.add_node(parts(3, {0}));
-  EXPECT_EQ(g.add_node(parts(3, {0})), a);
-  EXPECT_EQ(g.find(parts(3, {1})), -1);
-  const int bc = g.add_node(parts(3, {1, 2}));
+  const int a = g.add_node(PartSet::of(3, {0}));
+  EXPECT_EQ(g.add_node(PartSet::of(3, {0})), a);
+  EXPECT_EQ(g.find(PartSet::of(3, {1})), -1);
+  const int bc = g.add_node(PartSet::of(3, {1, 2}));
   EXPECT_EQ(g.node_count(), 3);
   EXPECT_THROW(g.add_node(PartSet(3)), Error);
   EXPECT_THROW(g.add_node(PartSet::all(4)), Error);
-  const int b = g.add_node(parts(3, {1}));
+  const int b = g.add_node(PartSet::of(3, {1}));
   EXPECT_THROW(g.add_arc(0, a, b, Motion{}), Error);   // does not cover the parent
   EXPECT_THROW(g.add_arc(0, a, 0, Motion{}), Error);   // overlaps
   EXPECT_THROW(g.add_arc(0, a, 17, Motion{}), Error);  // no such node
@@ -39,9 +33,9 @@ TEST(AndOrGraph, TreeCountOfTheCrateLikeExample) {
   // Three parts: root splits as {0}|{1,2} or {2}|{0,1}; both pairs split once more.
   // AND-trees: 1·1 + 1·1 = 2. A node without arcs adds no trees.
   AndOrGraph g(PartSet::all(3));
-  const int p0 = g.add_node(parts(3, {0})), p1 = g.add_node(parts(3, {1})),
-            p2 = g.add_node(parts(3, {2}));
-  const int p12 = g.add_node(parts(3, {1, 2})), p01 = g.add_node(parts(3, {0, 1}));
+  const int p0 = g.add_node(PartSet::of(3, {0})), p1 = g.add_node(PartSet::of(3, {1})),
+            p2 = g.add_node(PartSet::of(3, {2}));
+  const int p12 = g.add_node(PartSet::of(3, {1, 2})), p01 = g.add_node(PartSet::of(3, {0, 1}));
   g.add_arc(0, p0, p12, Motion{});
   EXPECT_EQ(g.tree_count(), 0);  // {1,2} is not yet split
   g.add_arc(p12, p1, p2, Motion{});
@@ -64,7 +58,7 @@ TEST(AndOrGraph, TreeCountIsExactBeyondSixtyFourBits) {
   for (int i = n - 1; i >= 1; --i) {
     PartSet rest = prefix;
     rest.erase(i);
-    const int r = g.add_node(rest), single = g.add_node(parts(n, {i}));
+    const int r = g.add_node(rest), single = g.add_node(PartSet::of(n, {i}));
     for (int k = 0; k < 10; ++k) g.add_arc(node, single, r, Motion::translation({1, 0, 0}));
     prefix = rest;
     node = r;

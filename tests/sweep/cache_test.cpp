@@ -7,12 +7,6 @@
 namespace grasp {
 namespace {
 
-PartSet set_of(int n, std::initializer_list<int> members) {
-  PartSet s(n);
-  for (int i : members) s.insert(i);
-  return s;
-}
-
 TEST(SweepCache, CountsHitsAndMissesExactly) {
   // A slab, a cube on it, a wall beside the cube.
   const Assembly a = test::make_assembly({test::make_box("slab", {-5, -5, -1}, {5, 5, 0}),
@@ -26,17 +20,17 @@ TEST(SweepCache, CountsHitsAndMissesExactly) {
     EXPECT_EQ(s.stats().misses, misses);
   };
   expect_stats(0, 0);
-  EXPECT_TRUE(s.valid_motion(set_of(3, {1}), set_of(3, {0, 2}), up).free());  // (1,0) (1,2)
+  EXPECT_TRUE(s.valid_motion(PartSet::of(3, {1}), PartSet::of(3, {0, 2}), up).free());  // (1,0) (1,2)
   expect_stats(0, 2);
-  EXPECT_TRUE(s.valid_motion(set_of(3, {1}), set_of(3, {0, 2}), up).free());
+  EXPECT_TRUE(s.valid_motion(PartSet::of(3, {1}), PartSet::of(3, {0, 2}), up).free());
   expect_stats(2, 2);
-  EXPECT_TRUE(s.valid_motion(set_of(3, {1}), set_of(3, {2}), up).free());  // (1,2) again
+  EXPECT_TRUE(s.valid_motion(PartSet::of(3, {1}), PartSet::of(3, {2}), up).free());  // (1,2) again
   expect_stats(3, 2);
   // {cube, wall} against the slab: (1,0) known, (2,0) new.
-  EXPECT_TRUE(s.valid_motion(set_of(3, {1, 2}), set_of(3, {0}), up).free());
+  EXPECT_TRUE(s.valid_motion(PartSet::of(3, {1, 2}), PartSet::of(3, {0}), up).free());
   expect_stats(4, 3);
   // Another motion is another key; the pair order matters (moving, still).
-  const SweepResult r = s.valid_motion(set_of(3, {1}), set_of(3, {0, 2}), right);
+  const SweepResult r = s.valid_motion(PartSet::of(3, {1}), PartSet::of(3, {0, 2}), right);
   ASSERT_EQ(r.blocking.size(), 1U);
   EXPECT_EQ(r.blocking[0], (BlockingPair{1, 2}));
   expect_stats(4, 5);

@@ -11,14 +11,8 @@ namespace {
 using test::make_assembly;
 using test::make_box;
 
-PartSet single(int n, int i) {
-  PartSet s(n);
-  s.insert(i);
-  return s;
-}
-
 bool free_along(Sweeper& sweeper, int n, int moving, const Vec3& d) {
-  const PartSet s = single(n, moving);
+  const PartSet s = PartSet::of(n, {moving});
   return sweeper.valid_motion(s, s.complement(), SweepMotion::translation(d)).free();
 }
 
@@ -141,8 +135,8 @@ TEST_F(CrateSweep, CargoWithLidAndScrewsRemoved) {
   // The box is open at the top and at -x; the cargo rests on its floor, touches the walls at
   // y = 10, y = 50 and x = 90 (thesis fig. 1.1).
   Sweeper s(crate_);
-  const PartSet moving = single(n_, cargo_);
-  const PartSet still = single(n_, box_);
+  const PartSet moving = PartSet::of(n_, {cargo_});
+  const PartSet still = PartSet::of(n_, {box_});
   const auto free = [&](const Vec3& d) {
     return s.valid_motion(moving, still, SweepMotion::translation(d)).free();
   };
@@ -157,7 +151,7 @@ TEST_F(CrateSweep, CargoWithLidAndScrewsRemoved) {
 
 TEST_F(CrateSweep, CargoWithLidBlockedEverywhere) {
   Sweeper s(crate_);
-  const PartSet moving = single(n_, cargo_);
+  const PartSet moving = PartSet::of(n_, {cargo_});
   const int lid = crate_.find_part("lid");
   for (const Vec3& d : {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1),
                         Vec3(0, 0, -1), Vec3(-1, 0, 1)}) {

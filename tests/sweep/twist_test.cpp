@@ -41,12 +41,6 @@ Assembly screw_in_nut(bool wing) {
   return test::make_assembly({nut, screw});
 }
 
-PartSet single(int n, int i) {
-  PartSet s(n);
-  s.insert(i);
-  return s;
-}
-
 const double kUnscrew = 1.0 / (2 * kPi);  // 1 mm per turn, advancing toward +z
 
 TEST(TwistSweep, ScrewUnscrewsFromNut) {
@@ -70,7 +64,7 @@ TEST(TwistSweep, WingHeadPathMustBeClear) {
     Assembly a = screw_in_nut(true);
     a.parts.push_back(test::make_box("bracket", {x0, 3, 9}, {x0 + 2, 4, 10}));
     Sweeper s(a);
-    PartSet screw = single(3, 1);
+    PartSet screw = PartSet::of(3, {1});
     const SweepResult twist = s.valid_motion(screw, screw.complement(),
                                              SweepMotion::twist({0, 0, 0}, {0, 0, 1}, kUnscrew));
     const SweepResult pull =
@@ -122,7 +116,7 @@ TEST(TwistSweep, CrateScrewsUnscrew) {
     const int screw = crate.find_part(name);
     ASSERT_GE(screw, 0);
     const double y = name[5] == '1' ? 15 : 45;
-    const PartSet moving = single(n, screw);
+    const PartSet moving = PartSet::of(n, {screw});
     const SweepResult out = s.valid_motion(moving, moving.complement(),
                                            SweepMotion::twist({0, y, 5}, {-1, 0, 0}, kUnscrew));
     EXPECT_TRUE(out.free()) << name;

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 namespace grasp {
@@ -16,6 +17,8 @@ class PartSet {
   PartSet() = default;
   explicit PartSet(int universe) : n_(universe), words_((universe + 63) / 64, 0) {}
   static PartSet all(int universe);
+  // The set of the listed parts, e.g. PartSet::of(5, {0, 3}).
+  static PartSet of(int universe, std::initializer_list<int> members);
 
   [[nodiscard]] int universe() const { return n_; }
   [[nodiscard]] bool contains(int i) const { return (words_[i >> 6] >> (i & 63)) & 1U; }
