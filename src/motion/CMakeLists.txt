@@ -5,6 +5,7 @@ find_library(GRASP_CDDGMP_LIBRARY cddgmp REQUIRED)
 find_library(GRASP_GMP_LIBRARY gmp REQUIRED)
 
 add_library(grasp_motion
+  motion.cpp
   twist.cpp
   local_freedom.cpp
   useful_directions.cpp

@@ -1,5 +1,4 @@
 add_library(grasp_plan
-  motion.cpp
   and_or_graph.cpp
   partitionings.cpp
   decomposer.cpp
@@ -7,6 +6,6 @@ add_library(grasp_plan
   path_planner.cpp
 )
 target_include_directories(grasp_plan PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(grasp_plan PUBLIC grasp::contact gmpxx gmp
+target_link_libraries(grasp_plan PUBLIC grasp::motion gmpxx gmp
                       PRIVATE grasp_warnings nlohmann_json::nlohmann_json)
 add_library(grasp::plan ALIAS grasp_plan)

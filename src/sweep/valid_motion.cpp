@@ -8,42 +8,6 @@
 #include "sweep/detail/part_sweep.h"
 
 namespace grasp {
-namespace {
-
-Vec3 unit(const Vec3& v, const char* what) {
-  const double n = v.norm();
-  if (!(n > 0.0) || !std::isfinite(n))
-    throw Error(std::string("sweep: zero or non-finite ") + what);
-  return v / n;
-}
-
-auto key(const SweepMotion& m) {
-  return std::make_tuple(static_cast<int>(m.kind), m.direction.x(), m.direction.y(),
-                         m.direction.z(), m.axis_point.x(), m.axis_point.y(), m.axis_point.z(),
-                         m.axis.x(), m.axis.y(), m.axis.z(), m.pitch);
-}
-
-}  // namespace
-
-SweepMotion SweepMotion::translation(const Vec3& direction) {
-  SweepMotion m;
-  m.kind = Kind::translation;
-  m.direction = unit(direction, "translation direction");
-  return m;
-}
-
-SweepMotion SweepMotion::twist(const Vec3& axis_point, const Vec3& axis, double pitch) {
-  SweepMotion m;
-  m.kind = Kind::twist;
-  m.axis_point = axis_point;
-  m.axis = unit(axis, "twist axis");
-  if (!std::isfinite(pitch)) throw Error("sweep: non-finite twist pitch");
-  m.pitch = pitch;
-  return m;
-}
-
-bool operator<(const SweepMotion& a, const SweepMotion& b) { return key(a) < key(b); }
-bool operator==(const SweepMotion& a, const SweepMotion& b) { return key(a) == key(b); }
 
 Sweeper::Sweeper(const Assembly& assembly, const SweepOptions& options)
     : assembly_(&assembly),
@@ -53,11 +17,14 @@ Sweeper::Sweeper(const Assembly& assembly, const SweepOptions& options)
     throw Error(assembly.source, "sweep: negative or non-finite tolerance");
 }
 
-bool Sweeper::blocks(int moving, int still, const SweepMotion& motion) {
+bool Sweeper::blocks(int moving, int still, const Motion& motion) {
   const int n = static_cast<int>(assembly_->parts.size());
   if (moving < 0 || moving >= n || still < 0 || still >= n || moving == still)
     throw Error(assembly_->source, "sweep: bad part pair (" + std::to_string(moving) + ", " +
                                        std::to_string(still) + ")");
+  if (!motion.sweepable())
+    throw Error(assembly_->source,
+                "sweep: a " + std::string(to_string(motion.type)) + " motion cannot be swept");
   auto k = std::make_tuple(moving, still, motion);
   if (auto it = previous_sweeps_.find(k); it != previous_sweeps_.end()) {
     ++stats_.hits;
@@ -67,16 +34,19 @@ bool Sweeper::blocks(int moving, int still, const SweepMotion& motion) {
   const Part& a = assembly_->parts[moving];
   const Part& b = assembly_->parts[still];
   const double tol = tolerance_ + a.mesh_deflection + b.mesh_deflection;
-  const bool blocked = motion.kind == SweepMotion::Kind::translation
-                           ? sweep_detail::translation_blocks(a.mesh, b.mesh, motion.direction, tol)
-                           : sweep_detail::twist_blocks(a.mesh, b.mesh, motion.axis_point,
-                                                        motion.axis, motion.pitch, tol);
+  // A twist's axis is its direction of advance (canonical form), so only "advancing or not"
+  // reaches the closure test.
+  const bool blocked =
+      motion.type == MotionType::translation
+          ? sweep_detail::translation_blocks(a.mesh, b.mesh, motion.direction, tol)
+          : sweep_detail::twist_blocks(a.mesh, b.mesh, motion.axis_point, motion.axis,
+                                       motion.type == MotionType::twist ? 1.0 : 0.0, tol);
   previous_sweeps_.emplace(std::move(k), blocked);
   return blocked;
 }
 
 SweepResult Sweeper::valid_motion(const PartSet& moving, const PartSet& still,
-                                  const SweepMotion& motion) {
+                                  const Motion& motion) {
   const int n = static_cast<int>(assembly_->parts.size());
   if (moving.universe() != n || still.universe() != n)
     throw Error(assembly_->source, "sweep: part set of another assembly");

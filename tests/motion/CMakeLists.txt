@@ -1,4 +1,5 @@
 grasp_test(grasp_motion_tests
+  motion_test.cpp
   twist_test.cpp
   translation_cone_test.cpp
   twist_cone_test.cpp

@@ -67,18 +67,5 @@ TEST(AndOrGraph, TreeCountIsExactBeyondSixtyFourBits) {
   EXPECT_EQ(g.arc_count(), 290);
 }
 
-TEST(Motion, ConstructorsNormaliseAndRejectZeroAxes) {
-  const Motion t = Motion::twist({1, 2, 3}, {0, 0, -5}, 0.5);
-  EXPECT_EQ(t.type, MotionType::twist);
-  EXPECT_EQ(t.axis, Vec3(0, 0, -1));
-  EXPECT_EQ(t.pitch, 0.5);
-  EXPECT_EQ(to_string(Motion::rotation({0, 0, 0}, {1, 0, 0}).type), "rotation");
-  EXPECT_EQ(to_string(Motion::unspecified().type), "unspecified");
-  EXPECT_THROW((void)Motion::translation(Vec3::Zero()), Error);
-  EXPECT_THROW((void)Motion::rotation({0, 0, 0}, Vec3::Zero()), Error);
-  EXPECT_THROW((void)Motion::path({}), Error);
-  EXPECT_EQ(to_string(Motion::path({PathPose{}}).type), "path");
-}
-
 }  // namespace
 }  // namespace grasp

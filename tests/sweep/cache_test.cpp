@@ -13,8 +13,8 @@ TEST(SweepCache, CountsHitsAndMissesExactly) {
                                           test::make_box("cube", {0, 0, 0}, {1, 1, 1}),
                                           test::make_box("wall", {1, -5, 0}, {2, 5, 3})});
   Sweeper s(a);
-  const SweepMotion up = SweepMotion::translation({0, 0, 1});
-  const SweepMotion right = SweepMotion::translation({1, 0, 0});
+  const Motion up = Motion::translation({0, 0, 1});
+  const Motion right = Motion::translation({1, 0, 0});
   const auto expect_stats = [&](std::int64_t hits, std::int64_t misses) {
     EXPECT_EQ(s.stats().hits, hits);
     EXPECT_EQ(s.stats().misses, misses);
@@ -39,7 +39,7 @@ TEST(SweepCache, CountsHitsAndMissesExactly) {
   EXPECT_TRUE(s.blocks(1, 2, right));  // cached, and still the same answer
   expect_stats(5, 6);
   // A motion equal in value hits, even when built anew.
-  EXPECT_TRUE(s.blocks(1, 2, SweepMotion::translation({2, 0, 0})));
+  EXPECT_TRUE(s.blocks(1, 2, Motion::translation({2, 0, 0})));
   expect_stats(6, 6);
   s.clear_cache();
   expect_stats(0, 0);
@@ -54,7 +54,7 @@ TEST(SweepCache, SetAnswerIsUnionOfFreshPairAnswers) {
        test::make_box("c", {1, 0, 1}, {2, 1, 3}), test::make_box("d", {0, 1, 1}, {2, 2, 2})});
   Sweeper cached(a);
   for (const Vec3& d : {Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0, -1, 0), Vec3(1, 1, 1)}) {
-    const SweepMotion m = SweepMotion::translation(d);
+    const Motion m = Motion::translation(d);
     for (int mask = 1; mask < 15; ++mask) {
       PartSet moving(4);
       for (int i = 0; i < 4; ++i)

@@ -194,7 +194,7 @@ void compare_random_boxes(const Pose& frame, int configs, int min_each) {
     for (const Vec3& raw : directions) {
       const Vec3 d = frame.apply_direction(raw.normalized());
       const SweepResult r =
-          sweeper.valid_motion(moving, moving.complement(), SweepMotion::translation(d));
+          sweeper.valid_motion(moving, moving.complement(), Motion::translation(d));
       for (int i : moving.members())
         for (int j : moving.complement().members()) {
           const bool expected =

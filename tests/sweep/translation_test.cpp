@@ -13,7 +13,7 @@ using test::make_box;
 
 bool free_along(Sweeper& sweeper, int n, int moving, const Vec3& d) {
   const PartSet s = PartSet::of(n, {moving});
-  return sweeper.valid_motion(s, s.complement(), SweepMotion::translation(d)).free();
+  return sweeper.valid_motion(s, s.complement(), Motion::translation(d)).free();
 }
 
 TEST(TranslationSweep, CubeOnSlab) {
@@ -44,18 +44,18 @@ TEST(TranslationSweep, BlockingPairsNameMovingAndStill) {
   cubes.insert(1);
   cubes.insert(2);
   const SweepResult r =
-      s.valid_motion(cubes, cubes.complement(), SweepMotion::translation({1, 0, 0}));
+      s.valid_motion(cubes, cubes.complement(), Motion::translation({1, 0, 0}));
   // c1 is blocked by nothing of T along +x except the wall (it is 1 beyond c2); c2 by the wall.
   ASSERT_EQ(r.blocking.size(), 2U);
   EXPECT_EQ(r.blocking[0], (BlockingPair{1, 3}));
   EXPECT_EQ(r.blocking[1], (BlockingPair{2, 3}));
   const SweepResult down =
-      s.valid_motion(cubes, cubes.complement(), SweepMotion::translation({0, 0, -1}));
+      s.valid_motion(cubes, cubes.complement(), Motion::translation({0, 0, -1}));
   ASSERT_EQ(down.blocking.size(), 2U);
   EXPECT_EQ(down.blocking[0], (BlockingPair{1, 0}));
   EXPECT_EQ(down.blocking[1], (BlockingPair{2, 0}));
   EXPECT_TRUE(
-      s.valid_motion(cubes, cubes.complement(), SweepMotion::translation({0, 0, 1})).free());
+      s.valid_motion(cubes, cubes.complement(), Motion::translation({0, 0, 1})).free());
 }
 
 TEST(TranslationSweep, PegInBlindHole) {
@@ -138,7 +138,7 @@ TEST_F(CrateSweep, CargoWithLidAndScrewsRemoved) {
   const PartSet moving = PartSet::of(n_, {cargo_});
   const PartSet still = PartSet::of(n_, {box_});
   const auto free = [&](const Vec3& d) {
-    return s.valid_motion(moving, still, SweepMotion::translation(d)).free();
+    return s.valid_motion(moving, still, Motion::translation(d)).free();
   };
   EXPECT_TRUE(free({-1, 0, 0}));
   EXPECT_TRUE(free({0, 0, 1}));
@@ -155,18 +155,18 @@ TEST_F(CrateSweep, CargoWithLidBlockedEverywhere) {
   const int lid = crate_.find_part("lid");
   for (const Vec3& d : {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1),
                         Vec3(0, 0, -1), Vec3(-1, 0, 1)}) {
-    const SweepResult r = s.valid_motion(moving, moving.complement(), SweepMotion::translation(d));
+    const SweepResult r = s.valid_motion(moving, moving.complement(), Motion::translation(d));
     EXPECT_FALSE(r.free()) << d.transpose();
   }
   // Along +z only the lid blocks the cargo. Along -x the lid's left plate does, and so do the
   // screw heads beyond it (radius 6 about z = 5, so they reach z = 11 above the floor's top).
   const int screw1 = crate_.find_part("screw1"), screw2 = crate_.find_part("screw2");
   const SweepResult up =
-      s.valid_motion(moving, moving.complement(), SweepMotion::translation({0, 0, 1}));
+      s.valid_motion(moving, moving.complement(), Motion::translation({0, 0, 1}));
   ASSERT_EQ(up.blocking.size(), 1U);
   EXPECT_EQ(up.blocking[0], (BlockingPair{cargo_, lid}));
   const SweepResult left =
-      s.valid_motion(moving, moving.complement(), SweepMotion::translation({-1, 0, 0}));
+      s.valid_motion(moving, moving.complement(), Motion::translation({-1, 0, 0}));
   ASSERT_EQ(left.blocking.size(), 3U);
   EXPECT_EQ(left.blocking[0], (BlockingPair{cargo_, lid}));
   EXPECT_EQ(left.blocking[1], (BlockingPair{cargo_, screw1}));
@@ -177,12 +177,12 @@ TEST(TranslationSweep, MisuseThrows) {
   Assembly a =
       make_assembly({make_box("a", {0, 0, 0}, {1, 1, 1}), make_box("b", {1, 0, 0}, {2, 1, 1})});
   Sweeper s(a);
-  EXPECT_THROW((void)SweepMotion::translation(Vec3::Zero()), Error);
+  EXPECT_THROW((void)Motion::translation(Vec3::Zero()), Error);
   PartSet all = PartSet::all(2);
-  EXPECT_THROW((void)s.valid_motion(all, all, SweepMotion::translation({1, 0, 0})), Error);
-  EXPECT_THROW((void)s.valid_motion(PartSet(3), PartSet(3), SweepMotion::translation({1, 0, 0})),
+  EXPECT_THROW((void)s.valid_motion(all, all, Motion::translation({1, 0, 0})), Error);
+  EXPECT_THROW((void)s.valid_motion(PartSet(3), PartSet(3), Motion::translation({1, 0, 0})),
                Error);
-  EXPECT_THROW((void)s.blocks(0, 0, SweepMotion::translation({1, 0, 0})), Error);
+  EXPECT_THROW((void)s.blocks(0, 0, Motion::translation({1, 0, 0})), Error);
 }
 
 }  // namespace

@@ -41,19 +41,19 @@ Assembly screw_in_nut(bool wing) {
   return test::make_assembly({nut, screw});
 }
 
-const double kUnscrew = 1.0 / (2 * kPi);  // 1 mm per turn, advancing toward +z
+const double kUnscrew = 1.0;  // 1 mm per turn, advancing toward +z
 
 TEST(TwistSweep, ScrewUnscrewsFromNut) {
   for (bool wing : {false, true}) {
     Assembly a = screw_in_nut(wing);
     Sweeper s(a);
-    EXPECT_FALSE(s.blocks(1, 0, SweepMotion::twist({0, 0, 0}, {0, 0, 1}, kUnscrew))) << wing;
+    EXPECT_FALSE(s.blocks(1, 0, Motion::twist({0, 0, 0}, {0, 0, 1}, kUnscrew))) << wing;
     // Screwing in drives the head into the nut.
-    EXPECT_TRUE(s.blocks(1, 0, SweepMotion::twist({0, 0, 0}, {0, 0, 1}, -kUnscrew))) << wing;
+    EXPECT_TRUE(s.blocks(1, 0, Motion::twist({0, 0, 0}, {0, 0, 1}, -kUnscrew))) << wing;
     // The same advance expressed with the reversed axis and pitch is the same motion.
-    EXPECT_FALSE(s.blocks(1, 0, SweepMotion::twist({0, 0, 0}, {0, 0, -1}, -kUnscrew))) << wing;
+    EXPECT_FALSE(s.blocks(1, 0, Motion::twist({0, 0, 0}, {0, 0, -1}, -kUnscrew))) << wing;
     // Turning in place about an axis off the screw's own sweeps the shank through the nut.
-    EXPECT_TRUE(s.blocks(1, 0, SweepMotion::twist({1, 0, 0}, {0, 0, 1}, kUnscrew))) << wing;
+    EXPECT_TRUE(s.blocks(1, 0, Motion::twist({1, 0, 0}, {0, 0, 1}, kUnscrew))) << wing;
   }
 }
 
@@ -66,9 +66,9 @@ TEST(TwistSweep, WingHeadPathMustBeClear) {
     Sweeper s(a);
     PartSet screw = PartSet::of(3, {1});
     const SweepResult twist = s.valid_motion(screw, screw.complement(),
-                                             SweepMotion::twist({0, 0, 0}, {0, 0, 1}, kUnscrew));
+                                             Motion::twist({0, 0, 0}, {0, 0, 1}, kUnscrew));
     const SweepResult pull =
-        s.valid_motion(screw, screw.complement(), SweepMotion::translation({0, 0, 1}));
+        s.valid_motion(screw, screw.complement(), Motion::translation({0, 0, 1}));
     EXPECT_TRUE(pull.free()) << x0;
     if (x0 < 0) {
       ASSERT_EQ(twist.blocking.size(), 1U);
@@ -88,16 +88,16 @@ TEST(TwistSweep, LatchRotation) {
   const Part cover = test::make_box("cover", {-20, -20, 1}, {20, 20, 2});
   Assembly a = test::make_assembly({latch, plate, near_stop, far_stop, cover});
   Sweeper s(a);
-  const SweepMotion turn = SweepMotion::rotation({0, 0, 0}, {0, 0, 1});
+  const Motion turn = Motion::rotation({0, 0, 0}, {0, 0, 1});
   EXPECT_FALSE(s.blocks(0, 1, turn));  // the plate it lies on, touching across the axis' normal
   EXPECT_FALSE(s.blocks(0, 4, turn));  // the cover touching its top
   EXPECT_TRUE(s.blocks(0, 2, turn));   // a stop inside the circle it sweeps
   EXPECT_FALSE(s.blocks(0, 3, turn));  // a stop beyond its reach √101
   // By translation the near stop is not in the way upwards, the cover is.
-  EXPECT_FALSE(s.blocks(0, 2, SweepMotion::translation({0, 0, 1})));
-  EXPECT_TRUE(s.blocks(0, 4, SweepMotion::translation({0, 0, 1})));
+  EXPECT_FALSE(s.blocks(0, 2, Motion::translation({0, 0, 1})));
+  EXPECT_TRUE(s.blocks(0, 4, Motion::translation({0, 0, 1})));
   // Rotating about the x axis (through the bar) hits the plate and the cover.
-  const SweepMotion roll = SweepMotion::rotation({0, 0, 0.5}, {1, 0, 0});
+  const Motion roll = Motion::rotation({0, 0, 0.5}, {1, 0, 0});
   EXPECT_TRUE(s.blocks(0, 1, roll));
   EXPECT_TRUE(s.blocks(0, 4, roll));
 }
@@ -118,10 +118,10 @@ TEST(TwistSweep, CrateScrewsUnscrew) {
     const double y = name[5] == '1' ? 15 : 45;
     const PartSet moving = PartSet::of(n, {screw});
     const SweepResult out = s.valid_motion(moving, moving.complement(),
-                                           SweepMotion::twist({0, y, 5}, {-1, 0, 0}, kUnscrew));
+                                           Motion::twist({0, y, 5}, {-1, 0, 0}, kUnscrew));
     EXPECT_TRUE(out.free()) << name;
     const SweepResult in = s.valid_motion(moving, moving.complement(),
-                                          SweepMotion::twist({0, y, 5}, {-1, 0, 0}, -kUnscrew));
+                                          Motion::twist({0, y, 5}, {-1, 0, 0}, -kUnscrew));
     ASSERT_EQ(in.blocking.size(), 3U) << name;
     EXPECT_EQ(in.blocking[0], (BlockingPair{screw, box}));
     EXPECT_EQ(in.blocking[1], (BlockingPair{screw, crate.find_part("cargo")}));

@@ -17,7 +17,7 @@
 #include <gmpxx.h>
 
 #include "grasp/model/part_set.h"
-#include "grasp/plan/motion.h"
+#include "grasp/motion/motion.h"
 
 namespace grasp {
 

@@ -21,7 +21,7 @@
 #include "grasp/contact/connection_graph.h"
 #include "grasp/model/part_set.h"
 #include "grasp/plan/interrupt.h"
-#include "grasp/plan/motion.h"
+#include "grasp/motion/motion.h"
 #include "grasp/plan/separability.h"
 
 namespace grasp {

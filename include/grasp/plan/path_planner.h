@@ -29,7 +29,7 @@
 
 #include "grasp/model/part_set.h"
 #include "grasp/plan/interrupt.h"
-#include "grasp/plan/motion.h"
+#include "grasp/motion/motion.h"
 #include "grasp/plan/separability.h"
 
 namespace grasp {

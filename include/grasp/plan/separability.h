@@ -12,7 +12,7 @@
 #include <utility>
 
 #include "grasp/model/part_set.h"
-#include "grasp/plan/motion.h"
+#include "grasp/motion/motion.h"
 
 namespace grasp {
 

@@ -4,10 +4,13 @@
 //   grasp::Sweeper sweeper(assembly);                       // tolerance: docs/tolerances.md
 //   grasp::PartSet moving(n);  moving.insert(cargo);
 //   grasp::SweepResult r = sweeper.valid_motion(moving, moving.complement(),
-//                                               grasp::SweepMotion::translation({0, 0, 1}));
+//                                               grasp::Motion::translation({0, 0, 1}));
 //   if (!r.free()) for (auto [i, j] : r.blocking) { /* still part j blocks moving part i */ }
 //   sweeper.stats().hits;                                   // part-pair results reused
 //
+// Motions are grasp::Motion values (motion/motion.h): translations, twists and rotations (a
+// rotation is tested over its full turn, the closure below; its exit translation is a separate
+// question for the caller). Paths and unspecified motions cannot be swept (grasp::Error).
 // Translations are decided exactly (up to the length tolerance): a still triangle B blocks a
 // moving triangle A along d iff their projections onto the plane ⟂ d overlap with positive area
 // and B lies ahead of A along d by more than the tolerance somewhere in the overlap.
@@ -29,30 +32,9 @@
 #include "grasp/model/assembly.h"
 #include "grasp/model/error.h"
 #include "grasp/model/part_set.h"
+#include "grasp/motion/motion.h"
 
 namespace grasp {
-
-// A motion to infinity. A translation moves every point by s·direction, s from 0 to ∞.
-// A twist turns about the line through axis_point along unit axis, right-handed, while advancing
-// along the axis by pitch (length per radian) per radian turned; the twist continues to infinity
-// in the direction sign(pitch)·axis. pitch = 0 is a pure rotation (a full turn, no advance).
-struct SweepMotion {
-  enum class Kind { translation, twist };
-  Kind kind = Kind::translation;
-  Vec3 direction = Vec3::UnitZ();  // translation: unit direction
-  Vec3 axis_point = Vec3::Zero();  // twist: a point on the axis
-  Vec3 axis = Vec3::UnitZ();       // twist: unit axis
-  double pitch = 0.0;              // twist: advance per radian (signed)
-
-  static SweepMotion translation(const Vec3& direction);
-  static SweepMotion twist(const Vec3& axis_point, const Vec3& axis, double pitch);
-  static SweepMotion rotation(const Vec3& axis_point, const Vec3& axis) {
-    return twist(axis_point, axis, 0.0);
-  }
-  // Exact comparison (the cache key of PREVIOUS-SWEEPS is the motion as given).
-  friend bool operator<(const SweepMotion& a, const SweepMotion& b);
-  friend bool operator==(const SweepMotion& a, const SweepMotion& b);
-};
 
 struct SweepOptions {
   // Length tolerance L; 0 means the default of docs/tolerances.md (1e-6 × the assembly's
@@ -87,11 +69,11 @@ class Sweeper {
   explicit Sweeper(const Assembly& assembly, const SweepOptions& options = {});
 
   // S moving along `motion` against T still; S and T must be disjoint sets of this assembly
-  // (throws grasp::Error otherwise, or for a zero direction/axis).
+  // (throws grasp::Error otherwise, or for a motion that is not sweepable).
   [[nodiscard]] SweepResult valid_motion(const PartSet& moving, const PartSet& still,
-                                         const SweepMotion& motion);
+                                         const Motion& motion);
   // One part against one part, through the cache.
-  [[nodiscard]] bool blocks(int moving, int still, const SweepMotion& motion);
+  [[nodiscard]] bool blocks(int moving, int still, const Motion& motion);
 
   [[nodiscard]] const SweepCacheStats& stats() const { return stats_; }
   [[nodiscard]] double tolerance() const { return tolerance_; }
@@ -101,7 +83,7 @@ class Sweeper {
   const Assembly* assembly_;
   double tolerance_;
   SweepCacheStats stats_;
-  std::map<std::tuple<int, int, SweepMotion>, bool> previous_sweeps_;
+  std::map<std::tuple<int, int, Motion>, bool> previous_sweeps_;
 };
 
 }  // namespace grasp
