@@ -38,8 +38,15 @@ struct RadialBox {
 // Distance from the origin to the 2-D triangle (a, b, c).
 double origin_distance(const Vec2& a, const Vec2& b, const Vec2& c) {
   const auto cross2 = [](const Vec2& x, const Vec2& y) { return x.x() * y.y() - x.y() * y.x(); };
-  const double s0 = cross2(b - a, -a), s1 = cross2(c - b, -b), s2 = cross2(a - c, -c);
-  if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0)) return 0.0;
+  // Inside a proper triangle the distance is 0. A triangle in a plane through the axis projects
+  // to a segment (zero area); the sign test would call every point of that segment's line
+  // "inside", so such triangles go by their edges alone.
+  const double area = cross2(b - a, c - a);
+  const double size2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+  if (std::abs(area) > 1e-12 * size2) {
+    const double s0 = cross2(b - a, -a), s1 = cross2(c - b, -b), s2 = cross2(a - c, -c);
+    if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0)) return 0.0;
+  }
   const auto segment = [](const Vec2& p, const Vec2& q) {
     const Vec2 e = q - p;
     const double len2 = e.squaredNorm();

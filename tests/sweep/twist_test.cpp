@@ -102,6 +102,29 @@ TEST(TwistSweep, LatchRotation) {
   EXPECT_TRUE(s.blocks(0, 4, roll));
 }
 
+// Regression: a face in a plane through the axis (a sector's end face, r 10…20) projects onto
+// the plane ⟂ axis as a segment on a ray from the axis; its distance from the axis is 10, not 0.
+// Taking it as 0 made a post at the axis (r ≤ 5) block the sector's turn.
+TEST(TwistSweep, RadialEndFacesKeepTheirDistanceFromTheAxis) {
+  test::TubeSpec arc;
+  arc.r_in = 10;
+  arc.r_out = 20;
+  arc.height = 5;
+  arc.start = -kPi / 9;
+  arc.span = 2 * kPi / 9;
+  test::TubeSpec post;
+  post.r_out = 5;
+  post.height = 5;
+  Assembly a = test::make_assembly({test::make_tube("arc", arc), test::make_tube("post", post)});
+  Sweeper s(a);
+  EXPECT_FALSE(s.blocks(0, 1, Motion::rotation({0, 0, 0}, {0, 0, 1})));
+  // A post reaching into the band the sector sweeps (r 12) does block it.
+  post.r_out = 12;
+  Assembly b = test::make_assembly({test::make_tube("arc", arc), test::make_tube("post", post)});
+  Sweeper t(b);
+  EXPECT_TRUE(t.blocks(0, 1, Motion::rotation({0, 0, 0}, {0, 0, 1})));
+}
+
 TEST(TwistSweep, CrateScrewsUnscrew) {
   // Thesis fig. 1.1: each screw runs along x through the lid's left plate into the box floor,
   // its head outside at x ∈ [-15, -10]. Unscrewing (advance toward -x) is free; screwing in
