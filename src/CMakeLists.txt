@@ -51,21 +51,22 @@ target_include_directories(grasp_contact PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(grasp_contact PUBLIC grasp::model PRIVATE grasp_warnings Threads::Threads)
 add_library(grasp::contact ALIAS grasp_contact)
 
+# The sequencer's modules (thesis ch. 3), each with its own CMakeLists.txt.
+add_subdirectory(motion)
+add_subdirectory(sweep)
+add_subdirectory(plan)
+
 add_library(grasp_report
+  report/detail/numbers.cpp
   report/connection_graph_report.cpp
+  report/plan_report.cpp
 )
-target_link_libraries(grasp_report PUBLIC grasp::contact nlohmann_json::nlohmann_json
+target_include_directories(grasp_report PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(grasp_report PUBLIC grasp::contact grasp::plan nlohmann_json::nlohmann_json
                       PRIVATE grasp_warnings)
 add_library(grasp::report ALIAS grasp_report)
 
-# Modules of the sequencer (motion, sweep, plan) are added by their own CMakeLists.txt.
-foreach(module motion sweep plan)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
-endforeach()
-
 add_library(grasp_core INTERFACE)
 target_link_libraries(grasp_core INTERFACE grasp::geom grasp::model grasp::io grasp::contact
-                      grasp::report)
+                      grasp::motion grasp::sweep grasp::plan grasp::report)
 add_library(grasp::core ALIAS grasp_core)

@@ -5,6 +5,7 @@ add_executable(grasp
   load_input.cpp
   info.cpp
   contacts.cpp
+  plan.cpp
 )
 target_compile_definitions(grasp PRIVATE GRASP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(grasp PRIVATE grasp::core CLI11::CLI11 grasp_warnings)

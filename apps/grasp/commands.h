@@ -1,7 +1,7 @@
 // The subcommands of `grasp` (docs/cli.md). Each has a plain struct of its arguments, filled by
 // the parser in main.cpp, and a run function that returns the exit status or throws:
 // grasp::Error for bad input (exit 2), UsageError for a bad option value (exit 2).
-// Adding a command (`grasp plan`, later) means one struct, one run function, one add_* call.
+// Adding a command means one struct, one run function, one add_* call.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -37,11 +37,27 @@ struct ContactsArgs {
   int threads = 0;                  // 0: one per hardware thread
 };
 
+struct PlanArgs {
+  InputArgs input;
+  std::string method = "generate-test";
+  std::string motions = "hybrid";
+  bool no_connected = false;
+  std::string graph = "full";
+  std::string path_planner = "off";
+  std::optional<double> tolerance;
+  std::optional<std::string> json;  // "-" for standard output
+  std::optional<std::string> dot;
+  bool allow_interference = false;
+  int threads = 0;
+};
+
 void add_info_command(CLI::App& app, InfoArgs& args);
 void add_contacts_command(CLI::App& app, ContactsArgs& args);
+void add_plan_command(CLI::App& app, PlanArgs& args);
 
 [[nodiscard]] int run_info(const InfoArgs& args, const Console& console);
 [[nodiscard]] int run_contacts(const ContactsArgs& args, const Console& console);
+[[nodiscard]] int run_plan(const PlanArgs& args, const Console& console);
 
 // Loads the assembly with a progress line and prints the loader's warnings.
 [[nodiscard]] LoadResult load_with_progress(const InputArgs& input, const Console& console);

@@ -41,6 +41,8 @@ class Progress {
   Progress& operator=(const Progress&) = delete;
 
   void update(const std::string& stage, double fraction);
+  // The same for work of unknown size: "[plan] 1200 nodes, 3400 arcs".
+  void status(const std::string& stage, const std::string& text);
   // Ends the progress line (on a terminal, erases it), so later output starts on a clean line.
   void finish();
 
@@ -50,8 +52,9 @@ class Progress {
   std::mutex mutex_;
   Clock::time_point start_ = Clock::now();
   Clock::time_point last_print_{};
+  void show(const std::string& stage, const std::string& text);
   std::string last_stage_;
-  int last_percent_ = -1;
+  std::string last_text_;
   bool printed_ = false;    // something has been written
   bool line_open_ = false;  // a terminal line without its newline
 };

@@ -2,6 +2,9 @@
 //
 //   grasp info FILE
 //   grasp contacts FILE [--json OUT|-] [--tolerance L] [--threads N] [--quiet]
+//   grasp plan FILE [--method M] [--motions translations|hybrid|rigid] [--connected|--no-connected]
+//                   [--graph full|one] [--path-planner off|ask|answers=FILE] [--tolerance L]
+//                   [--json OUT|-] [--dot OUT] [--allow-interference] [--threads N] [--quiet]
 //
 // Exit status: 0 success; 2 bad input or usage, with one line "grasp: error: ..." on standard
 // error; 1 an internal error (a bug: it must not happen). Only this file decides exit statuses
@@ -52,7 +55,8 @@ int run(int argc, char** argv) {
   grasp::cli::ContactsArgs contacts;
   grasp::cli::add_info_command(app, info);
   grasp::cli::add_contacts_command(app, contacts);
-  // `grasp plan` (assembly sequences) registers here in a later version.
+  grasp::cli::PlanArgs plan;
+  grasp::cli::add_plan_command(app, plan);
 
   try {
     app.parse(argc, argv);
@@ -84,6 +88,10 @@ int run(int argc, char** argv) {
     if (cmd == "contacts") {
       const grasp::cli::Console console(contacts.input.quiet);
       return grasp::cli::run_contacts(contacts, console);
+    }
+    if (cmd == "plan") {
+      const grasp::cli::Console console(plan.input.quiet);
+      return grasp::cli::run_plan(plan, console);
     }
   } catch (const grasp::cli::UsageError& e) {
     return fail(kExitBadInput, "error",

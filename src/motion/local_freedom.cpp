@@ -92,8 +92,16 @@ TranslationCone::Kind kind_of(std::size_t lineality, std::size_t rays) {
   }
 }
 
-bool s_holds_moving(const PartSet& s, const PointPlaneConstraint& c) {
-  return s.contains(c.moving) && !s.contains(c.still);
+bool s_holds_moving(const PartSet& s, const PartSet& t, const PointPlaneConstraint& c) {
+  return s.contains(c.moving) && t.contains(c.still);
+}
+
+void check_sets(const ConnectionGraph& g, const PartSet& s, const PartSet& t, const char* what) {
+  if (s.universe() != g.part_count || t.universe() != g.part_count)
+    throw Error(std::string(what) + ": part set of wrong size");
+  PartSet both = s;
+  both &= t;
+  if (!both.empty()) throw Error(std::string(what) + ": moving and still sets overlap");
 }
 
 // The exact cone of {x : (rows·basis) x ≥ 0}, mapped back to 6-D twists.
@@ -144,26 +152,44 @@ std::string_view to_string(TranslationCone::Kind kind) {
   return "?";
 }
 
-std::vector<PointPlaneConstraint> boundary_constraints(const ConnectionGraph& g, const PartSet& s) {
-  if (s.universe() != g.part_count) throw Error("boundary_constraints: part set of wrong size");
+namespace {
+bool crosses(const Link& l, const PartSet& s, const PartSet& t) {
+  return (s.contains(l.a) && t.contains(l.b)) || (s.contains(l.b) && t.contains(l.a));
+}
+}  // namespace
+
+std::vector<PointPlaneConstraint> boundary_constraints(const ConnectionGraph& g, const PartSet& s,
+                                                       const PartSet& t) {
+  check_sets(g, s, t, "boundary_constraints");
   std::vector<PointPlaneConstraint> out;
   for (const Link& l : g.links) {
-    if (s.contains(l.a) == s.contains(l.b)) continue;
+    if (!crosses(l, s, t)) continue;
     for (const PointPlaneConstraint& c : l.constraints) {
-      if (s_holds_moving(s, c)) out.push_back(c);
+      if (s_holds_moving(s, t, c)) out.push_back(c);
     }
+  }
+  return out;
+}
+
+std::vector<PointPlaneConstraint> boundary_constraints(const ConnectionGraph& g, const PartSet& s) {
+  if (s.universe() != g.part_count) throw Error("boundary_constraints: part set of wrong size");
+  return boundary_constraints(g, s, s.complement());
+}
+
+std::vector<BoundaryContact> boundary_contacts(const ConnectionGraph& g, const PartSet& s,
+                                               const PartSet& t) {
+  check_sets(g, s, t, "boundary_contacts");
+  std::vector<BoundaryContact> out;
+  for (const Link& l : g.links) {
+    if (!crosses(l, s, t)) continue;
+    for (const Contact& c : l.contacts) out.push_back({&c, s.contains(l.a)});
   }
   return out;
 }
 
 std::vector<BoundaryContact> boundary_contacts(const ConnectionGraph& g, const PartSet& s) {
   if (s.universe() != g.part_count) throw Error("boundary_contacts: part set of wrong size");
-  std::vector<BoundaryContact> out;
-  for (const Link& l : g.links) {
-    if (s.contains(l.a) == s.contains(l.b)) continue;
-    for (const Contact& c : l.contacts) out.push_back({&c, s.contains(l.a)});
-  }
-  return out;
+  return boundary_contacts(g, s, s.complement());
 }
 
 bool TranslationCone::contains(const Vec3& d, double eps) const {
@@ -195,10 +221,16 @@ TranslationCone translational_freedom(const std::vector<Vec3>& normals,
 }
 
 TranslationCone translational_freedom(const ConnectionGraph& g, const PartSet& s,
-                                      const FreedomOptions& options) {
+                                      const PartSet& t, const FreedomOptions& options) {
   std::vector<Vec3> normals;
-  for (const PointPlaneConstraint& c : boundary_constraints(g, s)) normals.push_back(c.normal);
+  for (const PointPlaneConstraint& c : boundary_constraints(g, s, t)) normals.push_back(c.normal);
   return translational_freedom(normals, options);
+}
+
+TranslationCone translational_freedom(const ConnectionGraph& g, const PartSet& s,
+                                      const FreedomOptions& options) {
+  if (s.universe() != g.part_count) throw Error("translational_freedom: part set of wrong size");
+  return translational_freedom(g, s, s.complement(), options);
 }
 
 TwistCone twist_freedom(const std::vector<PointPlaneConstraint>& constraints,
@@ -207,12 +239,18 @@ TwistCone twist_freedom(const std::vector<PointPlaneConstraint>& constraints,
 }
 
 TwistCone twist_freedom(const ConnectionGraph& g, const PartSet& s, const FreedomOptions& options) {
-  const std::vector<PointPlaneConstraint> constraints = boundary_constraints(g, s);
+  if (s.universe() != g.part_count) throw Error("twist_freedom: part set of wrong size");
+  return twist_freedom(g, s, s.complement(), options);
+}
+
+TwistCone twist_freedom(const ConnectionGraph& g, const PartSet& s, const PartSet& still,
+                        const FreedomOptions& options) {
+  const std::vector<PointPlaneConstraint> constraints = boundary_constraints(g, s, still);
   if (!options.special_cases) return twist_freedom(constraints, options);
   const double cos_tol = std::cos(options.angular_tolerance);
   std::vector<const Contact*> axial;
   const Contact* thread = nullptr;
-  for (const BoundaryContact& b : boundary_contacts(g, s)) {
+  for (const BoundaryContact& b : boundary_contacts(g, s, still)) {
     const ContactType t = b.contact->type;
     if (t != ContactType::cylindrical && t != ContactType::threaded) continue;
     axial.push_back(b.contact);
@@ -295,12 +333,22 @@ std::vector<PartSymmetry> motion_symmetries(const Assembly& assembly, const Conn
   if (static_cast<int>(assembly.parts.size()) != s.universe()) {
     throw Error(assembly.source, "motion_symmetries: part set of wrong size");
   }
+  return motion_symmetries(assembly, g, s, s.complement(), options);
+}
+
+std::vector<PartSymmetry> motion_symmetries(const Assembly& assembly, const ConnectionGraph& g,
+                                            const PartSet& s, const PartSet& t,
+                                            const FreedomOptions& options) {
+  if (static_cast<int>(assembly.parts.size()) != s.universe()) {
+    throw Error(assembly.source, "motion_symmetries: part set of wrong size");
+  }
   const double cos_tol = std::cos(options.angular_tolerance);
   std::vector<PartSymmetry> in, out;
   for (int i = 0; i < s.universe(); ++i) {
     const PartSymmetry sym = part_symmetry(assembly.parts[static_cast<std::size_t>(i)],
                                            g.tolerance, options.angular_tolerance);
-    (s.contains(i) ? in : out).push_back(sym);
+    if (s.contains(i)) in.push_back(sym);
+    if (t.contains(i)) out.push_back(sym);
   }
   std::vector<PartSymmetry> result;
   for (const PartSymmetry& sym : {common_symmetry(in, g.tolerance, cos_tol),
@@ -310,7 +358,7 @@ std::vector<PartSymmetry> motion_symmetries(const Assembly& assembly, const Conn
   // The contact C: cylindrical contacts all the way round about one axis, and nothing else.
   std::vector<PartSymmetry> contact_axes;
   bool only_round = true;
-  for (const BoundaryContact& b : boundary_contacts(g, s)) {
+  for (const BoundaryContact& b : boundary_contacts(g, s, t)) {
     const Contact& c = *b.contact;
     if (c.type != ContactType::cylindrical || !c.arcs.empty()) {
       only_round = false;

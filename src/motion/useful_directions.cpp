@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "grasp/model/error.h"
+
 namespace grasp {
 
 std::vector<Vec3> useful_directions(const TranslationCone& cone, const std::vector<Vec3>& edges,
@@ -17,12 +19,12 @@ std::vector<Vec3> useful_directions(const TranslationCone& cone, const std::vect
     }
     out.push_back(u);
   };
+  for (const Vec3& r : cone.rays) add(r);
   if (!cone.rays.empty()) {
     Vec3 sum = Vec3::Zero();
     for (const Vec3& r : cone.rays) sum += r;
     add(sum);
   }
-  for (const Vec3& r : cone.rays) add(r);
   // An edge direction counts as in the cone when it satisfies every merged normal to within the
   // angular tolerance (it slides along the contact planes it lies in).
   const double eps = std::sin(options.angular_tolerance);
@@ -46,8 +48,14 @@ std::vector<Vec3> useful_directions(const TranslationCone& cone, const std::vect
 
 std::vector<Vec3> useful_directions(const ConnectionGraph& g, const PartSet& s,
                                     const TranslationCone& cone, const FreedomOptions& options) {
+  if (s.universe() != g.part_count) throw Error("useful_directions: part set of wrong size");
+  return useful_directions(g, s, s.complement(), cone, options);
+}
+
+std::vector<Vec3> useful_directions(const ConnectionGraph& g, const PartSet& s, const PartSet& t,
+                                    const TranslationCone& cone, const FreedomOptions& options) {
   std::vector<Vec3> edges;
-  for (const BoundaryContact& b : boundary_contacts(g, s)) {
+  for (const BoundaryContact& b : boundary_contacts(g, s, t)) {
     const Contact& c = *b.contact;
     if (c.type != ContactType::planar || c.points.size() < 2) continue;
     for (std::size_t i = 0; i < c.points.size(); ++i) {

@@ -4,8 +4,10 @@ add_library(grasp_plan
   decomposer.cpp
   expand.cpp
   path_planner.cpp
+  separable.cpp
+  planner.cpp
 )
 target_include_directories(grasp_plan PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(grasp_plan PUBLIC grasp::motion gmpxx gmp
+target_link_libraries(grasp_plan PUBLIC grasp::motion grasp::sweep gmpxx gmp
                       PRIVATE grasp_warnings nlohmann_json::nlohmann_json)
 add_library(grasp::plan ALIAS grasp_plan)

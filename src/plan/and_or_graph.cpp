@@ -49,6 +49,10 @@ int AndOrGraph::add_arc(int parent, int moving, int still, Motion motion) {
 
 mpz_class AndOrGraph::tree_count(int root) const {
   if (root < 0 || root >= node_count()) throw Error("AndOrGraph: no such root node");
+  return tree_counts()[static_cast<std::size_t>(root)];
+}
+
+std::vector<mpz_class> AndOrGraph::tree_counts() const {
   // Children are strictly smaller than their parent, so visiting nodes by increasing size
   // evaluates the recursion bottom-up without a call stack.
   std::vector<int> order(nodes_.size());
@@ -66,7 +70,7 @@ mpz_class AndOrGraph::tree_count(int root) const {
     for (int a : out_[i]) t += trees[arcs_[a].moving] * trees[arcs_[a].still];
     trees[i] = t;
   }
-  return trees[root];
+  return trees;
 }
 
 std::string AndOrGraph::tree_count_string(int root) const { return tree_count(root).get_str(); }

@@ -1,5 +1,7 @@
 #include "grasp/report/connection_graph_report.h"
 
+#include "report/detail/numbers.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -12,33 +14,10 @@ namespace grasp {
 namespace {
 
 using ordered_json = nlohmann::ordered_json;
-
-// Length scale for tidying printed numbers: the assembly's size, so that a coordinate of 1e-17 in
-// a 100 mm model prints as 0 while one of 1e-3 in a 1 mm model survives. Rounded up to a power of
-// ten so that tidy's grid (a fixed fraction of the scale) is a decimal one: on a grid of
-// 2.345e-7 (the simple assembly's diagonal × 1e-9) 50 itself would become 49.9999999166.
-double output_scale(const Assembly& assembly) {
-  const double d = assembly.bounding_box().diagonal();
-  if (!std::isfinite(d) || !(d > 0.0)) return 1.0;
-  return std::pow(10.0, std::ceil(std::log10(d)));
-}
-
-// A tidied number as JSON: integers stay integers ("1", not "1.0"); other values go through 12
-// significant digits so that the shortest round-trip form nlohmann prints is short as well.
-ordered_json number(double x, double scale) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.12g", tidy(x, scale));
-  const double t = std::strtod(buf, nullptr);
-  if (std::abs(t) < 1e15 && t == std::floor(t)) return static_cast<std::int64_t>(t);
-  return t;
-}
-
-ordered_json vec(const Vec3& v, double scale) {
-  return ordered_json::array({number(v.x(), scale), number(v.y(), scale), number(v.z(), scale)});
-}
-
-// Unit vectors are tidied on their own scale (1), not the model's.
-ordered_json direction(const Vec3& v) { return vec(v, 1.0); }
+using report_detail::direction;
+using report_detail::number;
+using report_detail::output_scale;
+using report_detail::vec;
 
 bool has_axis(ContactType t) { return t == ContactType::cylindrical || t == ContactType::threaded; }
 
@@ -65,17 +44,8 @@ ordered_json contact_json(const Contact& c, const Link& link, double scale) {
 
 // ---- text ----------------------------------------------------------------------------------
 
-std::string fmt(double x, double scale) {
-  double t = tidy(x, scale);
-  if (std::abs(t) < 1e-6 * scale) t = 0.0;  // text shows 6 digits; hide what they cannot show
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", t);
-  return buf;
-}
-
-std::string fmt(const Vec3& v, double scale) {
-  return "(" + fmt(v.x(), scale) + ", " + fmt(v.y(), scale) + ", " + fmt(v.z(), scale) + ")";
-}
+std::string fmt(double x, double scale) { return report_detail::text_number(x, scale); }
+std::string fmt(const Vec3& v, double scale) { return report_detail::text_vec(v, scale); }
 
 // One contact in words, seen from part `self` of the link (normals are outward normals of self's
 // surface, so the contact of the link's second part is flipped).

@@ -2,6 +2,10 @@
 #include "grasp/sweep/valid_motion.h"
 
 #include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <Eigen/Geometry>
 #include <string>
 
 #include "grasp/model/error.h"
@@ -59,6 +63,51 @@ SweepResult Sweeper::valid_motion(const PartSet& moving, const PartSet& still,
     for (int j : still_parts)
       if (blocks(i, j, motion)) result.blocking.push_back({i, j});
   return result;
+}
+
+std::optional<Motion> Sweeper::rotation_exit(const PartSet& moving, const PartSet& still,
+                                             const Motion& motion) {
+  if (motion.type != MotionType::rotation)
+    throw Error(assembly_->source, "sweep: rotation_exit needs a rotation");
+  const std::vector<int> still_parts = still.members();
+  const std::vector<int> moving_parts = moving.members();
+  std::vector<Vec3> exits = {motion.axis, -motion.axis};
+  for (int k = 0; k < 3; ++k) {
+    for (double sign : {1.0, -1.0}) {
+      const Vec3 e = sign * Vec3::Unit(k);
+      if (std::abs(e.dot(motion.axis)) < 1.0 - 1e-12) exits.push_back(e);
+    }
+  }
+  constexpr int kSteps = 72;
+  for (int step = 1; step <= kSteps; ++step) {
+    const double theta = 2.0 * std::numbers::pi * step / kSteps;
+    // Turn about the axis line: p ↦ c + R (p − c).
+    Pose turn;
+    turn.rotation = Eigen::AngleAxisd(theta, motion.axis).toRotationMatrix();
+    turn.translation = motion.axis_point - turn.rotation * motion.axis_point;
+    std::vector<TriangleMesh> turned;
+    for (int i : moving_parts) {
+      turned.push_back(assembly_->parts[i].mesh);
+      turned.back().transform(turn);
+    }
+    for (const Vec3& e : exits) {
+      bool blocked = false;
+      for (std::size_t a = 0; a < moving_parts.size() && !blocked; ++a) {
+        const Part& pa = assembly_->parts[moving_parts[a]];
+        for (int j : still_parts) {
+          const Part& pb = assembly_->parts[j];
+          ++stats_.uncached;
+          if (sweep_detail::translation_blocks(
+                  turned[a], pb.mesh, e, tolerance_ + pa.mesh_deflection + pb.mesh_deflection)) {
+            blocked = true;
+            break;
+          }
+        }
+      }
+      if (!blocked) return Motion::rotation(motion.axis_point, motion.axis, theta, e);
+    }
+  }
+  return std::nullopt;
 }
 
 void Sweeper::clear_cache() {

@@ -45,9 +45,10 @@ TEST(UsefulDirections, CornerGivesCentreAndEdges) {
                                             make_box("cube", {0, 0, 0}, {1, 1, 1})});
   const PartSet s = PartSet::of(4, {3});
   const std::vector<Vec3> ds = useful_directions(g, s, translational_freedom(g, s));
+  // The thesis' cone edges first (the three axes, in cddlib's order), then the centre.
   ASSERT_EQ(ds.size(), 4U);
-  EXPECT_TRUE(ds[0].isApprox(Vec3(1, 1, 1).normalized()));
-  for (const Vec3& e : std::vector<Vec3>{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()}) EXPECT_TRUE(has(ds, e));
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(has({ds[0], ds[1], ds[2]}, Vec3::Unit(k))) << k;
+  EXPECT_TRUE(ds[3].isApprox(Vec3(1, 1, 1).normalized()));
 }
 
 TEST(UsefulDirections, CrateCargoGivesUpLeftAndBetween) {
@@ -56,12 +57,12 @@ TEST(UsefulDirections, CrateCargoGivesUpLeftAndBetween) {
   const PartSet s = PartSet::of(static_cast<int>(a.parts.size()), {a.find_part("cargo")});
   const TranslationCone t = translational_freedom(g, s);
   const std::vector<Vec3> ds = useful_directions(g, s, t);
-  // Every axis direction in the cone {y = 0, z ≥ 0, x ≤ 0} (the requirement), and the
-  // central direction first.
+  // Every axis direction in the cone {y = 0, z ≥ 0, x ≤ 0} (the requirement) — its two
+  // edges — then the central direction.
   ASSERT_EQ(ds.size(), 3U);
-  EXPECT_TRUE(ds[0].isApprox(Vec3(-1, 0, 1).normalized()));
-  EXPECT_TRUE(has(ds, Vec3::UnitZ()));
-  EXPECT_TRUE(has(ds, -Vec3::UnitX()));
+  EXPECT_TRUE(has({ds[0], ds[1]}, Vec3::UnitZ()));
+  EXPECT_TRUE(has({ds[0], ds[1]}, -Vec3::UnitX()));
+  EXPECT_TRUE(ds[2].isApprox(Vec3(-1, 0, 1).normalized()));
   expect_unit_distinct_in_cone(ds, t);
 }
 

@@ -4,5 +4,6 @@ grasp_test(grasp_plan_tests
   decomposer_test.cpp
   expand_test.cpp
   path_planner_test.cpp
+  geometric_plan_test.cpp
 )
 target_link_libraries(grasp_plan_tests PRIVATE grasp::plan)

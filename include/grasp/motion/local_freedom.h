@@ -47,10 +47,17 @@ struct BoundaryContact {
 
 // The constraints of the links between S and A∖S with `moving` in S: the rows that constrain
 // the motion of S against a stationary A∖S. In link order, then constraint order.
+// Every function taking a set S against A∖S also comes with an explicit still set T (disjoint
+// from S): S against T inside a subassembly S ∪ T, parts outside both ignored.
 [[nodiscard]] std::vector<PointPlaneConstraint> boundary_constraints(const ConnectionGraph& g,
                                                                      const PartSet& s);
+[[nodiscard]] std::vector<PointPlaneConstraint> boundary_constraints(const ConnectionGraph& g,
+                                                                     const PartSet& s,
+                                                                     const PartSet& t);
 [[nodiscard]] std::vector<BoundaryContact> boundary_contacts(const ConnectionGraph& g,
                                                              const PartSet& s);
+[[nodiscard]] std::vector<BoundaryContact> boundary_contacts(const ConnectionGraph& g,
+                                                             const PartSet& s, const PartSet& t);
 
 // The translational local freedom cone {d : n·d ≥ 0 for every constraint normal n} (§3.3.1).
 struct TranslationCone {
@@ -81,6 +88,9 @@ struct TranslationCone {
                                                     const FreedomOptions& options = {});
 [[nodiscard]] TranslationCone translational_freedom(const ConnectionGraph& g, const PartSet& s,
                                                     const FreedomOptions& options = {});
+[[nodiscard]] TranslationCone translational_freedom(const ConnectionGraph& g, const PartSet& s,
+                                                    const PartSet& t,
+                                                    const FreedomOptions& options = {});
 
 // The 6-D local freedom cone {ΔX : row·ΔX ≥ 0 for every row} (eq. 3.1–3.2).
 struct TwistCone {
@@ -100,6 +110,8 @@ struct TwistCone {
 // LOCAL-FREEDOM (§3.3.3) for S: special cases from the boundary contacts, else the general case.
 [[nodiscard]] TwistCone twist_freedom(const ConnectionGraph& g, const PartSet& s,
                                       const FreedomOptions& options = {});
+[[nodiscard]] TwistCone twist_freedom(const ConnectionGraph& g, const PartSet& s,
+                                      const PartSet& t, const FreedomOptions& options = {});
 
 // Useless motions (§3.3.2): the symmetries of S, of A∖S and of their contact C. A set's symmetry
 // is the common symmetry of its parts (an axis shared by all, or a point shared by all, or an
@@ -108,6 +120,10 @@ struct TwistCone {
 [[nodiscard]] std::vector<PartSymmetry> motion_symmetries(const Assembly& assembly,
                                                           const ConnectionGraph& g,
                                                           const PartSet& s,
+                                                          const FreedomOptions& options = {});
+[[nodiscard]] std::vector<PartSymmetry> motion_symmetries(const Assembly& assembly,
+                                                          const ConnectionGraph& g,
+                                                          const PartSet& s, const PartSet& t,
                                                           const FreedomOptions& options = {});
 // Whether t is a pure rotation (|pitch| ≤ `tolerance`, a length per turn) about an axis of one of
 // the symmetries (within `tolerance` and `angular_tolerance`), or about any line through a point

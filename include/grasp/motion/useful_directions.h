@@ -5,9 +5,10 @@
 //   for (const grasp::Vec3& d : grasp::useful_directions(g, s, t)) { /* VALID-MOTION(s, d) */ }
 //
 // The candidates, in this order, near-duplicates (angular tolerance) merged keeping the first:
-//   1. the cone's central direction, the normalised sum of its extreme rays (for a half-space,
-//      the plane's normal facing into it), when the cone has rays;
-//   2. the extreme rays (the edges of a cone like fig. 3.11);
+//   1. the extreme rays (the edges of a cone like fig. 3.11; for a half-space, the plane's
+//      normal facing into it);
+//   2. the cone's central direction, the normalised sum of its extreme rays, when it has two or
+//      more (our addition: it breaks every contact at once);
 //   3. the directions of the hull edges of the planar contacts between S and A∖S, both ways,
 //      that lie in the cone (for a half-space the "perpendicular directions in the bounding
 //      plane"; for axis-aligned boxes these are the ±x, ±y, ±z inside the cone);
@@ -32,6 +33,10 @@ namespace grasp {
 // With the edges taken from the planar contacts between S and A∖S in g.
 [[nodiscard]] std::vector<Vec3> useful_directions(const ConnectionGraph& g, const PartSet& s,
                                                   const TranslationCone& cone,
+                                                  const FreedomOptions& options = {});
+// S against T (disjoint) inside the subassembly S ∪ T.
+[[nodiscard]] std::vector<Vec3> useful_directions(const ConnectionGraph& g, const PartSet& s,
+                                                  const PartSet& t, const TranslationCone& cone,
                                                   const FreedomOptions& options = {});
 
 }  // namespace grasp

@@ -55,6 +55,8 @@ class AndOrGraph {
   // (0 for a non-leaf without arcs). Costs O(nodes + arcs) big-number operations.
   [[nodiscard]] mpz_class tree_count(int root = 0) const;
   [[nodiscard]] std::string tree_count_string(int root = 0) const;
+  // tree_count(i) of every node i, in one pass.
+  [[nodiscard]] std::vector<mpz_class> tree_counts() const;
 
  private:
   std::vector<PartSet> nodes_;

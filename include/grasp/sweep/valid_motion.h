@@ -25,6 +25,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -60,6 +61,7 @@ struct SweepResult {
 struct SweepCacheStats {
   std::int64_t hits = 0;    // part-pair results found in PREVIOUS-SWEEPS
   std::int64_t misses = 0;  // part-pair sweeps computed (and then stored)
+  std::int64_t uncached = 0;  // part-pair sweeps of turned copies (rotation_exit)
 };
 
 // VALID-MOTION with the PREVIOUS-SWEEPS cache over one assembly (which must outlive it).
@@ -74,6 +76,15 @@ class Sweeper {
                                          const Motion& motion);
   // One part against one part, through the cache.
   [[nodiscard]] bool blocks(int moving, int still, const Motion& motion);
+
+  // Where a rotation leaves for infinity. `motion` is a rotation (its angle and exit ignored)
+  // whose full turn sweeps S free of T (valid_motion): the first angle θ = k·5°, k = 1…72, in the
+  // rotation's sense, at which S, turned by θ, translates to infinity free of T along one of
+  // ±axis, ±x, ±y, ±z (tried in that order). The full-turn closure makes every angle on the way
+  // reachable; the turned copies are not cached. Returns the rotation with that angle and exit,
+  // or nothing. Cost: up to 72 · 8 translation sweeps of S's parts against T's.
+  [[nodiscard]] std::optional<Motion> rotation_exit(const PartSet& moving, const PartSet& still,
+                                                    const Motion& motion);
 
   [[nodiscard]] const SweepCacheStats& stats() const { return stats_; }
   [[nodiscard]] double tolerance() const { return tolerance_; }

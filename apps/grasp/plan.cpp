@@ -1,0 +1,218 @@
+// `grasp plan FILE`: the AND/OR graph of assembly sequences (thesis ch. 3), one sequence in
+// words, JSON (DESIGN.md "plan --json") and a DOT picture. Interfering parts are refused by name
+// unless --allow-interference: every blocking relation built on them would be suspect.
+#include <atomic>
+#include <csignal>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "grasp/contact/connection_graph.h"
+#include "grasp/contact/interference.h"
+#include "grasp/model/error.h"
+#include "grasp/plan/decomposer.h"
+#include "grasp/plan/path_planner.h"
+#include "grasp/plan/planner.h"
+#include "grasp/report/connection_graph_report.h"
+#include "grasp/report/plan_report.h"
+
+namespace grasp::cli {
+namespace {
+
+std::string short_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
+// Ctrl-C stops planning between two DECOMPOSE calls; the partial graph is still reported.
+std::atomic<bool> g_cancel{false};
+extern "C" void on_interrupt(int /*signal*/) { g_cancel.store(true); }
+
+// An output file opened before the long computation, so that a bad path fails at once.
+struct Output {
+  bool to_stdout = false;
+  std::ofstream file;
+  std::string name;
+};
+
+Output open_output(const std::optional<std::string>& name, bool allow_stdout, const char* what) {
+  Output o;
+  if (!name) return o;
+  if (name->empty()) throw UsageError(std::string("--") + what + " needs a file name" +
+                                      (allow_stdout ? " or '-'" : ""));
+  o.name = *name;
+  if (allow_stdout && *name == "-") {
+    o.to_stdout = true;
+    return o;
+  }
+  o.file.open(*name, std::ios::binary | std::ios::trunc);
+  if (!o.file) throw Error(*name, std::string("cannot open the ") + what + " output file for writing");
+  return o;
+}
+
+void write_output(Output& o, const std::string& text) {
+  if (o.to_stdout) {
+    std::cout << text << std::flush;
+    return;
+  }
+  if (!o.file.is_open()) return;
+  o.file << text;
+  o.file.close();
+  if (!o.file) throw Error(o.name, "cannot write the output");
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, PlanArgs& args) {
+  CLI::App* cmd = app.add_subcommand(
+      "plan", "Plan the assembly: every feasible sequence as an AND/OR graph (thesis ch. 3)");
+  cmd->add_option("FILE", args.input.file,
+                  "Assembly file (STEP, IGES, BREP, OBJ, STL, PLY, glTF, .grasp.json) or a "
+                  "directory of mesh files")
+      ->required();
+  cmd->add_option("--method", args.method,
+                  "How subassemblies are split: generate-test (thesis fig. 3.8)")
+      ->type_name("M")
+      ->capture_default_str();
+  cmd->add_option("--motions", args.motions,
+                  "Motions tried: translations; hybrid (+ screws of threaded contacts); rigid "
+                  "(+ the 6-D twist cone: rotations and twists)")
+      ->check(CLI::IsMember({"translations", "hybrid", "rigid"}))
+      ->capture_default_str();
+  cmd->add_flag("--no-connected,!--connected", args.no_connected,
+                "Also try splits whose sides are not connected by contacts (default: only "
+                "connected ones, thesis §3.2.2)");
+  cmd->add_option("--graph", args.graph,
+                  "full: the whole AND/OR graph; one: stop at the first complete sequence")
+      ->check(CLI::IsMember({"full", "one"}))
+      ->capture_default_str();
+  cmd->add_option("--path-planner", args.path_planner,
+                  "Asked when a subassembly is locally free but no simple motion separates it: "
+                  "off, ask (you answer on the terminal), answers=FILE (recorded answers)")
+      ->type_name("P")
+      ->capture_default_str();
+  cmd->add_option("--tolerance", args.tolerance,
+                  "Length tolerance (default 1e-6 of the assembly's bounding-box diagonal)")
+      ->type_name("L");
+  cmd->add_option("--json", args.json,
+                  "Write the plan as JSON to OUT ('-': standard output, the words then go to "
+                  "standard error)")
+      ->type_name("OUT");
+  cmd->add_option("--dot", args.dot, "Write the AND/OR graph as Graphviz DOT to OUT")
+      ->type_name("OUT");
+  cmd->add_flag("--allow-interference", args.allow_interference,
+                "Plan even when parts interpenetrate (they are reported as warnings)");
+  cmd->add_option("--threads", args.threads,
+                  "Worker threads for contact detection (0: one per hardware thread)")
+      ->type_name("N")
+      ->capture_default_str();
+  cmd->add_flag("-q,--quiet", args.input.quiet,
+                "No progress line, and no words on standard error with --json -");
+}
+
+int run_plan(const PlanArgs& args, const Console& console) {
+  if (args.tolerance && !(std::isfinite(*args.tolerance) && *args.tolerance > 0.0))
+    throw UsageError("--tolerance must be a positive length, got " + short_number(*args.tolerance));
+  if (args.threads < 0)
+    throw UsageError("--threads must be 0 (one per hardware thread) or more, got " +
+                     std::to_string(args.threads));
+  (void)make_decomposer(args.method);  // an unknown method fails before the long load
+  Output json = open_output(args.json, true, "json");
+  Output dot = open_output(args.dot, false, "dot");
+  if (dot.to_stdout) throw UsageError("--dot needs a file name");
+
+  const LoadResult loaded = load_with_progress(args.input, console);
+  const Assembly& assembly = loaded.assembly;
+
+  ContactOptions contact_options;
+  if (args.tolerance) contact_options.tolerance = *args.tolerance;
+  contact_options.threads = args.threads;
+  const auto t0 = std::chrono::steady_clock::now();
+  ConnectionGraph graph;
+  {
+    Progress progress(console);
+    contact_options.progress = [&progress](double f) { progress.update("contacts", f); };
+    graph = complete_assembly(assembly, contact_options);
+  }
+  std::vector<Interference> interferences;
+  {
+    Progress progress(console);
+    contact_options.progress = [&progress](double f) { progress.update("interference", f); };
+    interferences = find_interferences(assembly, contact_options);
+  }
+  const double contact_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!interferences.empty()) {
+    std::string list;
+    for (const Interference& i : interferences) {
+      if (!list.empty()) list += "; ";
+      list += "'" + assembly.parts[i.a].name + "' and '" + assembly.parts[i.b].name +
+              "' interpenetrate by about " + short_number(i.depth);
+    }
+    if (!args.allow_interference) {
+      throw Error(assembly.source, list + " (more than the tolerance " +
+                                       short_number(graph.tolerance) +
+                                       "); fix the model, or plan anyway with --allow-interference");
+    }
+    console.warning(list + "; planning anyway (--allow-interference)");
+  }
+
+  std::vector<std::string> names;
+  for (const Part& p : assembly.parts) names.push_back(p.name);
+  // The person answering `ask` reads the questions on standard error, so that --json - stays
+  // clean.
+  std::unique_ptr<PathPlanner> path_planner =
+      make_path_planner(args.path_planner, names, std::cin, std::cerr);
+
+  PlanOptions options;
+  options.method = args.method;
+  options.motions = parse_motion_model(args.motions);
+  options.connected = !args.no_connected;
+  options.graph = args.graph == "one" ? GraphMode::one : GraphMode::full;
+  if (args.tolerance) options.tolerance = *args.tolerance;
+  options.path_planner = path_planner->name() == "off" ? nullptr : path_planner.get();
+  g_cancel.store(false);
+  options.interrupt.cancel = &g_cancel;
+  PlanResult result;
+  {
+    Progress progress(console);
+    options.progress = [&progress](const ExpandProgress& p) {
+      progress.status("plan", std::to_string(p.nodes_expanded) + " nodes expanded, " +
+                                  std::to_string(p.nodes) + " nodes, " + std::to_string(p.arcs) +
+                                  " arcs");
+    };
+    auto previous = std::signal(SIGINT, on_interrupt);
+    result = plan(assembly, graph, options);
+    std::signal(SIGINT, previous == SIG_ERR ? SIG_DFL : previous);
+  }
+  for (const std::string& w : result.warnings) console.warning(w);
+  if (result.status == ExpandStatus::interrupted)
+    console.warning("planning interrupted: the graph below is partial");
+
+  const PlanReportContext context{args.method, options.motions, contact_seconds};
+  if (json.to_stdout || json.file.is_open())
+    write_output(json, dump_json(plan_json(assembly, result, context)));
+  if (dot.file.is_open()) {
+    std::ostringstream d;
+    write_plan_dot(d, assembly, result.graph);
+    write_output(dot, d.str());
+  }
+  std::ostringstream words;
+  write_plan_text(words, assembly, result);
+  if (json.to_stdout) {
+    if (!console.quiet()) std::cerr << words.str() << std::flush;
+  } else {
+    std::cout << words.str() << std::flush;
+  }
+  if (!std::cout) throw Error("standard output", "write failed");
+  return 0;
+}
+
+}  // namespace grasp::cli

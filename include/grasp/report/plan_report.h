@@ -1,0 +1,45 @@
+// Writers for a planning result (`grasp plan`): the JSON of DESIGN.md ("plan --json"), the plan
+// in words in assembly order, and Graphviz DOT of the AND/OR graph in the manner of the
+// thesis' fig. 2.13 (subassemblies as boxes, each AND-arc a dot joining a node to its two
+// children). A liaison-state view (states = sets of established liaisons) is the other
+// classical picture; the AND/OR graph holds the same information and is what the thesis draws.
+//
+//   grasp::PlanReportContext ctx{"generate-test", grasp::MotionModel::hybrid, 0.02};
+//   std::string json = grasp::dump_json(grasp::plan_json(assembly, result, ctx));
+//   grasp::write_plan_text(std::cout, assembly, result);
+//   grasp::write_plan_dot(file, assembly, result.graph);
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+
+#include "grasp/model/assembly.h"
+#include "grasp/motion/motion.h"
+#include "grasp/plan/planner.h"
+
+namespace grasp {
+
+struct PlanReportContext {
+  std::string method = "generate-test";
+  MotionModel motions = MotionModel::hybrid;
+  double contact_seconds = 0.0;  // time spent finding the contacts (reported in stats)
+};
+
+// {"assembly", "parts", "method", "motions", "graph": {"nodes", "arcs"}, "counts": {"nodes",
+// "arcs", "trees"}, "sequence", ["reason"], ["warnings"], "stats"} as DESIGN.md specifies;
+// lengths tidied to the assembly's scale.
+[[nodiscard]] nlohmann::ordered_json plan_json(const Assembly& assembly, const PlanResult& result,
+                                               const PlanReportContext& context);
+// One motion as JSON: {"type": "translation", "direction": [..]} etc. (DESIGN.md).
+[[nodiscard]] nlohmann::ordered_json motion_json(const Motion& motion, double scale);
+
+// The sequence in assembly order ("1. Place cargo into box from above (translation along −z)."),
+// then a summary line with the graph's size; or the reason no sequence exists.
+void write_plan_text(std::ostream& out, const Assembly& assembly, const PlanResult& result);
+// One assembly step in words (the reverse of disassembly operation `op`), without numbering.
+[[nodiscard]] std::string describe_assembly_step(const Assembly& assembly, const Operation& op);
+
+void write_plan_dot(std::ostream& out, const Assembly& assembly, const AndOrGraph& graph);
+
+}  // namespace grasp

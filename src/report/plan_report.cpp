@@ -1,0 +1,258 @@
+#include "grasp/report/plan_report.h"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "grasp/geom/types.h"
+#include "report/detail/numbers.h"
+
+namespace grasp {
+namespace {
+
+using ordered_json = nlohmann::ordered_json;
+using report_detail::direction;
+using report_detail::number;
+using report_detail::output_scale;
+using report_detail::text_number;
+using report_detail::text_vec;
+using report_detail::vec;
+
+ordered_json indices(const PartSet& s) {
+  ordered_json j = ordered_json::array();
+  for (int i : s.members()) j.push_back(i);
+  return j;
+}
+
+// "a", "a and b", "a, b and c".
+std::string names(const Assembly& a, const PartSet& s) {
+  const std::vector<int> m = s.members();
+  std::string out;
+  for (std::size_t k = 0; k < m.size(); ++k) {
+    if (k > 0) out += k + 1 == m.size() ? " and " : ", ";
+    out += a.parts[static_cast<std::size_t>(m[k])].name;
+  }
+  return out;
+}
+
+// Which coordinate axis v is parallel to (0, 1, 2), or -1.
+int axis_of(const Vec3& v) {
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(v[k]) >= std::cos(1e-3) * v.norm()) return k;
+  return -1;
+}
+
+// "along -z", "along (0.6, 0, 0.8)".
+std::string along(const Vec3& d) {
+  const int k = axis_of(d);
+  if (k < 0) return "along " + text_vec(d, 1.0);
+  return std::string("along ") + (d[k] > 0 ? "+" : "-") + "xyz"[k];
+}
+
+// Where something arrives from when it travels along -d: "from above" for d = +z.
+std::string from_side(const Vec3& d) {
+  const int k = axis_of(d);
+  if (k < 0) return "from direction " + text_vec(d, 1.0);
+  static const char* const plus[] = {"from the right (+x)", "from the back (+y)", "from above"};
+  static const char* const minus[] = {"from the left (-x)", "from the front (-y)", "from below"};
+  return d[k] > 0 ? plus[k] : minus[k];
+}
+
+// "x" for a line parallel to x, else the direction.
+std::string line_name(const Vec3& axis) {
+  const int k = axis_of(axis);
+  return k < 0 ? text_vec(axis, 1.0) : std::string(1, "xyz"[k]);
+}
+
+std::string degrees(double radians) {
+  return text_number(radians * 180.0 / std::numbers::pi, 1000.0) + "°";
+}
+
+// Short motion label for the DOT picture.
+std::string short_label(const Motion& m) {
+  switch (m.type) {
+    case MotionType::translation: {
+      const int k = axis_of(m.direction);
+      return k < 0 ? "translate" : std::string(m.direction[k] > 0 ? "+" : "-") + "xyz"[k];
+    }
+    case MotionType::twist: return "screw " + line_name(m.axis);
+    case MotionType::rotation: return "turn " + line_name(m.axis);
+    case MotionType::path: return "path";
+    case MotionType::unspecified: return "movable";
+  }
+  return "";
+}
+
+std::string dot_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+ordered_json motion_json(const Motion& m, double scale) {
+  ordered_json j;
+  j["type"] = std::string(to_string(m.type));
+  switch (m.type) {
+    case MotionType::translation: j["direction"] = direction(m.direction); break;
+    case MotionType::twist:
+      j["axis_point"] = vec(m.axis_point, scale);
+      j["axis"] = direction(m.axis);
+      j["pitch"] = number(m.pitch, scale);
+      break;
+    case MotionType::rotation:
+      j["axis_point"] = vec(m.axis_point, scale);
+      j["axis"] = direction(m.axis);
+      j["angle"] = number(m.angle, 1.0);
+      j["exit"] = direction(m.exit);
+      break;
+    case MotionType::path: {
+      ordered_json poses = ordered_json::array();
+      for (const PathPose& p : m.poses) {
+        const Eigen::Quaterniond& q = p.quaternion;
+        poses.push_back({{"position", vec(p.position, scale)},
+                         {"quaternion", ordered_json::array({number(q.w(), 1.0), number(q.x(), 1.0),
+                                                             number(q.y(), 1.0),
+                                                             number(q.z(), 1.0)})}});
+      }
+      j["poses"] = std::move(poses);
+      break;
+    }
+    case MotionType::unspecified: break;
+  }
+  return j;
+}
+
+ordered_json plan_json(const Assembly& assembly, const PlanResult& r,
+                       const PlanReportContext& context) {
+  const double scale = output_scale(assembly);
+  ordered_json j;
+  j["assembly"] = assembly.name;
+  ordered_json parts = ordered_json::array();
+  for (const Part& p : assembly.parts) parts.push_back(p.name);
+  j["parts"] = std::move(parts);
+  j["method"] = context.method;
+  j["motions"] = std::string(to_string(context.motions));
+  ordered_json nodes = ordered_json::array();
+  for (int i = 0; i < r.graph.node_count(); ++i) nodes.push_back(indices(r.graph.node(i)));
+  ordered_json arcs = ordered_json::array();
+  for (int i = 0; i < r.graph.arc_count(); ++i) {
+    const AndArc& a = r.graph.arc(i);
+    arcs.push_back({{"node", a.parent},
+                    {"moving", indices(r.graph.node(a.moving))},
+                    {"still", indices(r.graph.node(a.still))},
+                    {"motion", motion_json(a.motion, scale)}});
+  }
+  j["graph"] = {{"nodes", std::move(nodes)}, {"arcs", std::move(arcs)}};
+  j["counts"] = {{"nodes", r.graph.node_count()},
+                 {"arcs", r.graph.arc_count()},
+                 {"trees", r.graph.node_count() > 0 ? r.graph.tree_count_string() : "0"}};
+  ordered_json seq = ordered_json::array();
+  for (const Operation& op : r.sequence) {
+    seq.push_back({{"moving", indices(op.moving)},
+                   {"still", indices(op.still)},
+                   {"motion", motion_json(op.motion, scale)}});
+  }
+  j["sequence"] = std::move(seq);
+  if (r.status != ExpandStatus::complete || r.sequence.empty()) {
+    j["reason"] = r.reason.empty() && assembly.parts.size() < 2 ? "a single part needs no assembly"
+                                                                 : r.reason;
+  }
+  if (!r.warnings.empty()) j["warnings"] = r.warnings;
+  const PlanStats& s = r.stats;
+  j["stats"] = {{"seconds", number(s.seconds, 1.0)},
+                {"contact_seconds", number(context.contact_seconds, 1.0)},
+                {"geometric_calls", s.geometric_calls()},
+                {"separable_calls", s.separable.calls},
+                {"candidates", s.expand.candidates},
+                {"nodes_expanded", s.expand.nodes_expanded},
+                {"locally_fixed", s.separable.locally_fixed},
+                {"freedom_cones", s.separable.freedom_computed},
+                {"motions_swept", s.separable.motions_swept},
+                {"sweeps", s.sweeps.misses + s.sweeps.uncached},
+                {"sweep_cache_hits", s.sweeps.hits},
+                {"path_queries", s.separable.path_queries},
+                {"constrained_pruned", s.separable.constrained_pruned},
+                {"seconds_freedom", number(s.separable.freedom_seconds, 1.0)},
+                {"seconds_sweep", number(s.separable.sweep_seconds, 1.0)},
+                {"seconds_path", number(s.separable.path_seconds, 1.0)}};
+  return j;
+}
+
+std::string describe_assembly_step(const Assembly& a, const Operation& op) {
+  const double scale = output_scale(a);
+  const std::string m = names(a, op.moving), s = names(a, op.still);
+  const Motion& mo = op.motion;
+  switch (mo.type) {
+    case MotionType::translation:
+      // Removal along d: it arrives from side d, travelling along -d.
+      return "Add " + m + " to " + s + " " + from_side(mo.direction) + " (translation " +
+             along(-mo.direction) + ")";
+    case MotionType::twist:
+      return "Screw " + m + " into " + s + " " + from_side(mo.axis) + " (twist about " +
+             line_name(mo.axis) + " through " + text_vec(mo.axis_point, scale) + ", pitch " +
+             text_number(std::abs(mo.pitch), scale) + (mo.pitch < 0 ? ", left-hand" : "") + ")";
+    case MotionType::rotation:
+      return "Bring " + m + " to " + s + " " + from_side(mo.exit) + ", then turn it " +
+             degrees(mo.angle) + " into place (rotation about " + line_name(mo.axis) +
+             " through " + text_vec(mo.axis_point, scale) + ")";
+    case MotionType::path:
+      return "Bring " + m + " to " + s + " along the planned path (" +
+             std::to_string(mo.poses.size()) + " poses)";
+    case MotionType::unspecified:
+      return "Join " + m + " and " + s + " (a path exists; the path planner did not give it)";
+  }
+  return "";
+}
+
+void write_plan_text(std::ostream& out, const Assembly& a, const PlanResult& r) {
+  if (r.sequence.empty()) {
+    out << "No assembly sequence for " << a.name << ": "
+        << (r.reason.empty() ? "a single part needs no assembly" : r.reason) << ".\n";
+  } else {
+    out << "Assembly sequence for " << a.name << " (" << a.parts.size() << " parts, "
+        << r.sequence.size() << " steps):\n";
+    int step = 1;
+    for (auto it = r.sequence.rbegin(); it != r.sequence.rend(); ++it)
+      out << "  " << step++ << ". " << describe_assembly_step(a, *it) << ".\n";
+  }
+  const PlanStats& s = r.stats;
+  out << "AND/OR graph: " << r.graph.node_count() << " nodes, " << r.graph.arc_count()
+      << " AND-arcs, " << (r.graph.node_count() > 0 ? r.graph.tree_count_string() : "0")
+      << " AND-trees" << (r.status == ExpandStatus::interrupted ? " (partial: interrupted)" : "")
+      << ". " << s.separable.calls << " SEPARABLE calls, " << s.sweeps.misses + s.sweeps.uncached
+      << " part-part sweeps (" << s.sweeps.hits << " cache hits), " << s.separable.path_queries
+      << " path-planner queries, " << text_number(s.seconds, 1.0) << " s.\n";
+}
+
+void write_plan_dot(std::ostream& out, const Assembly& a, const AndOrGraph& g) {
+  out << "digraph \"" << dot_escape(a.name) << "\" {\n"
+      << "  // AND/OR graph of assembly sequences (thesis fig. 2.13): boxes are subassemblies,\n"
+      << "  // each dot an AND-arc joining a subassembly to the two it comes apart into.\n"
+      << "  node [shape=box, fontname=\"Helvetica\", fontsize=10];\n"
+      << "  edge [arrowsize=0.6, fontname=\"Helvetica\", fontsize=8];\n";
+  for (int i = 0; i < g.node_count(); ++i) {
+    std::string label;
+    for (int p : g.node(i).members()) {
+      if (!label.empty()) label += "\\n";
+      label += dot_escape(a.parts[static_cast<std::size_t>(p)].name);
+    }
+    out << "  n" << i << " [label=\"" << label << "\"];\n";
+  }
+  for (int i = 0; i < g.arc_count(); ++i) {
+    const AndArc& arc = g.arc(i);
+    out << "  a" << i << " [shape=point, width=0.08];\n"
+        << "  n" << arc.parent << " -> a" << i << " [arrowhead=none];\n"
+        << "  a" << i << " -> n" << arc.moving << " [label=\"" << dot_escape(short_label(arc.motion))
+        << "\"];\n"
+        << "  a" << i << " -> n" << arc.still << ";\n";
+  }
+  out << "}\n";
+}
+
+}  // namespace grasp
