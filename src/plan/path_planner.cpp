@@ -35,7 +35,7 @@ void check_query(const PathQuery& q) {
 std::string names_of(const PartSet& s, const std::vector<std::string>& names) {
   std::string out;
   for (int i : s.members()) {
-    if (!out.empty()) out += ' ';
+    if (!out.empty()) out += ", ";
     out += i < static_cast<int>(names.size()) ? names[i] : "#" + std::to_string(i);
   }
   return out;
@@ -209,10 +209,42 @@ AskPathPlanner::AskPathPlanner(std::istream& in, std::ostream& out,
                                std::vector<std::string> part_names)
     : in_(in), out_(out), names_(std::move(part_names)) {}
 
+namespace {
+
+std::string trim(const std::string& s) {
+  const std::size_t b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+// The names of one half of a "constrained" answer: comma-separated; without commas, the whole
+// half when it is one part's name (names may hold blanks), else blank-separated words.
+std::vector<std::string> answer_names(const std::string& half,
+                                      const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  const std::string t = trim(half);
+  if (t.empty()) return out;
+  if (t.find(',') != std::string::npos) {
+    std::istringstream parts(t);
+    for (std::string item; std::getline(parts, item, ',');)
+      if (!trim(item).empty()) out.push_back(trim(item));
+    return out;
+  }
+  if (find_name(names, t) >= 0) return {t};
+  std::istringstream words(t);
+  for (std::string w; words >> w;) out.push_back(w);
+  return out;
+}
+
+}  // namespace
+
 PathResult AskPathPlanner::query(const PathQuery& q) {
   check_query(q);
   const int n = static_cast<int>(names_.size());
   if (q.first.universe() != n) throw Error("ask path planner: query of a different assembly");
+  PathResult unknown;
+  unknown.reason = "no answer (end of input)";
+  if (ended_) return unknown;
   out_ << "Can these two subassemblies be separated in one operation?\n"
        << "  first:  " << names_of(q.first, names_) << "\n"
        << "  second: " << names_of(q.second, names_) << "\n";
@@ -221,9 +253,10 @@ PathResult AskPathPlanner::query(const PathQuery& q) {
          << std::flush;
     std::string line;
     if (!std::getline(in_, line)) {
-      PathResult r;
-      r.reason = "no answer (end of input)";
-      return r;
+      ended_ = true;
+      out_ << "\n(end of input: this and every later question is answered 'not known')\n"
+           << std::flush;
+      return unknown;
     }
     std::istringstream words(line);
     std::vector<std::string> w;
@@ -239,26 +272,33 @@ PathResult AskPathPlanner::query(const PathQuery& q) {
       return r;
     }
     if (!w.empty() && w[0] == "constrained") {
+      const std::string rest = trim(line).substr(std::string("constrained").size());
+      const std::size_t slash = rest.find('/');
+      if (slash == std::string::npos || rest.find('/', slash + 1) != std::string::npos) {
+        out_ << "Name parts of both sets, separated by ' / '.\n";
+        continue;
+      }
       PartSet f(n), s(n);
-      bool slash = false, ok = true;
-      for (std::size_t i = 1; i < w.size() && ok; ++i) {
-        if (w[i] == "/") {
-          ok = !slash;
-          slash = true;
-          continue;
-        }
-        const int p = find_name(names_, w[i]);
-        if (p < 0) {
-          out_ << "No part is called '" << w[i] << "'.\n";
-          ok = false;
-        } else if (!(slash ? q.second : q.first).contains(p)) {
-          out_ << "'" << w[i] << "' is not in the " << (slash ? "second" : "first") << " set.\n";
-          ok = false;
-        } else {
-          (slash ? s : f).insert(p);
+      bool ok = true;
+      for (int side = 0; side < 2 && ok; ++side) {
+        const std::string half = side == 0 ? rest.substr(0, slash) : rest.substr(slash + 1);
+        for (const std::string& name : answer_names(half, names_)) {
+          const int p = find_name(names_, name);
+          if (p < 0) {
+            out_ << "No part is called '" << name << "'.\n";
+            ok = false;
+            break;
+          }
+          if (!(side == 0 ? q.first : q.second).contains(p)) {
+            out_ << "'" << name << "' is not in the " << (side == 0 ? "first" : "second")
+                 << " set.\n";
+            ok = false;
+            break;
+          }
+          (side == 0 ? f : s).insert(p);
         }
       }
-      if (ok && slash && !f.empty() && !s.empty()) {
+      if (ok && !f.empty() && !s.empty()) {
         r.answer = PathAnswer::constrained;
         r.constrained_first = f;
         r.constrained_second = s;

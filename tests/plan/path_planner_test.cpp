@@ -104,7 +104,7 @@ TEST(PathPlanner, AsksAPersonAndReasksOnATypo) {
   EXPECT_EQ(r.constrained_first, named({"cargo"}));
   EXPECT_EQ(r.constrained_second, named({"box"}));
   const std::string said = out.str();
-  EXPECT_NE(said.find("first:  cargo lid"), std::string::npos) << said;
+  EXPECT_NE(said.find("first:  cargo, lid"), std::string::npos) << said;
   EXPECT_NE(said.find("second: box"), std::string::npos);
   EXPECT_NE(said.find("No part is called 'hat'"), std::string::npos);
   // Three prompts: the typo, the unknown part, the good answer.
@@ -120,6 +120,39 @@ TEST(PathPlanner, AsksAPersonAndReasksOnATypo) {
   std::istringstream in3("constrained box / lid\nmovable\n");  // box is not in the first set
   AskPathPlanner ask3(in3, out, kNames);
   EXPECT_EQ(ask3.query(pq(named({"lid"}), named({"box"}))).answer, PathAnswer::movable);
+}
+
+// Names may hold blanks (OBJ groups, STEP products): the sets' names are listed one per line
+// and an answer separates names by commas; a half without commas may be one name with blanks.
+TEST(PathPlanner, AskHandlesNamesWithBlanks) {
+  const std::vector<std::string> names = {"base slab", "left pier", "deck", "cap"};
+  std::istringstream in("constrained left pier, deck / base slab\n");
+  std::ostringstream out;
+  AskPathPlanner ask(in, out, names);
+  PartSet first(4), second(4);
+  first.insert(1);
+  first.insert(2);
+  first.insert(3);
+  second.insert(0);
+  const PathResult r = ask.query(pq(first, second));
+  ASSERT_EQ(r.answer, PathAnswer::constrained);
+  EXPECT_EQ(r.constrained_first, PartSet::of(4, {1, 2}));
+  EXPECT_EQ(r.constrained_second, PartSet::of(4, {0}));
+  EXPECT_NE(out.str().find("first:  left pier, deck, cap"), std::string::npos) << out.str();
+}
+
+// After the end of input the person is not asked again: every later query is "not known" at
+// once, and the end is said once.
+TEST(PathPlanner, AskStopsAskingAtTheEndOfInput) {
+  std::istringstream in("movable\n");
+  std::ostringstream out;
+  AskPathPlanner ask(in, out, kNames);
+  EXPECT_EQ(ask.query(pq(named({"lid"}), named({"box"}))).answer, PathAnswer::movable);
+  EXPECT_EQ(ask.query(pq(named({"lid"}), named({"box"}))).answer, PathAnswer::not_known);
+  const std::size_t questions_after_end = out.str().size();
+  EXPECT_EQ(ask.query(pq(named({"cargo"}), named({"box"}))).answer, PathAnswer::not_known);
+  EXPECT_EQ(out.str().size(), questions_after_end);  // nothing more printed
+  EXPECT_NE(out.str().find("end of input"), std::string::npos) << out.str();
 }
 
 TEST(PathPlanner, ByName) {

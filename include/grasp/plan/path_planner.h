@@ -91,9 +91,11 @@ class AnswersPathPlanner final : public PathPlanner {
 };
 
 // Asks a person: prints both sets by name to `out`, reads a line from `in`:
-//   movable | not movable | constrained NAMES... / NAMES...
-// (the constraining parts of the first set, a slash, those of the second), and asks again
-// after anything else. End of input gives not_known.
+//   movable | not movable | constrained NAMES / NAMES
+// (the constraining parts of the first set, a slash, those of the second; names separated by
+// commas, or by blanks when no name holds one), and asks again after anything else. At the
+// end of input it says so once and answers not_known to this and every later query without
+// asking.
 class AskPathPlanner final : public PathPlanner {
  public:
   AskPathPlanner(std::istream& in, std::ostream& out, std::vector<std::string> part_names);
@@ -104,6 +106,7 @@ class AskPathPlanner final : public PathPlanner {
   std::istream& in_;
   std::ostream& out_;
   std::vector<std::string> names_;
+  bool ended_ = false;
 };
 
 // "off", "ask" (standard input and error are the caller's to pass) or "answers=FILE".
