@@ -29,15 +29,18 @@ struct RunResult {
   std::string out, err;
 };
 
-// Runs the CLI with `args`, capturing standard output and standard error separately.
-RunResult run_cli(const std::vector<std::string>& args) {
-  int out_pipe[2], err_pipe[2];
-  if (pipe(out_pipe) != 0 || pipe(err_pipe) != 0) throw std::runtime_error("pipe failed");
+// Runs the CLI with `args`, capturing standard output and standard error separately; standard
+// input is a pipe holding `input` (then closed), or /dev/null.
+RunResult run_cli(const std::vector<std::string>& args, const std::string& input = {}) {
+  int out_pipe[2], err_pipe[2], in_pipe[2];
+  if (pipe(out_pipe) != 0 || pipe(err_pipe) != 0 || pipe(in_pipe) != 0)
+    throw std::runtime_error("pipe failed");
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, out_pipe[1], STDOUT_FILENO);
   posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
-  for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) {
+  posix_spawn_file_actions_adddup2(&actions, in_pipe[0], STDIN_FILENO);
+  for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1], in_pipe[0], in_pipe[1]}) {
     posix_spawn_file_actions_addclose(&actions, fd);
   }
   std::vector<std::string> argv_strings = {GRASP_CLI};
@@ -50,6 +53,14 @@ RunResult run_cli(const std::vector<std::string>& args) {
   posix_spawn_file_actions_destroy(&actions);
   close(out_pipe[1]);
   close(err_pipe[1]);
+  close(in_pipe[0]);
+  // The answers fit in the pipe's buffer (a few lines), so writing them first cannot stall.
+  if (spawned == 0 && !input.empty() &&
+      write(in_pipe[1], input.data(), input.size()) != static_cast<ssize_t>(input.size())) {
+    close(in_pipe[1]);
+    throw std::runtime_error("cannot write the child's standard input");
+  }
+  close(in_pipe[1]);
   if (spawned != 0) {
     close(out_pipe[0]);
     close(err_pipe[0]);
@@ -547,6 +558,224 @@ TEST(CliHelp, Version) {
   const RunResult r = run_cli({"--version"});
   EXPECT_EQ(r.status, 0);
   expect_matches(r.out, "^grasp [0-9]+\\.[0-9]+\\.[0-9]+\n$");
+}
+
+// ---- grasp plan (thesis ch. 3; DESIGN.md "plan --json") ------------------------------------
+
+std::string crate() {
+  return (fs::path(GRASP_DATA_DIR) / "assemblies" / "crate.grasp.json").string();
+}
+
+nlohmann::json plan_json(const std::vector<std::string>& args, const std::string& input = {}) {
+  std::vector<std::string> all = {"plan"};
+  all.insert(all.end(), args.begin(), args.end());
+  all.insert(all.end(), {"--json", "-", "--quiet"});
+  const RunResult r = run_cli(all, input);
+  EXPECT_EQ(r.status, 0) << r.err;
+  return nlohmann::json::parse(r.out);  // throws (failing the test) unless stdout is only JSON
+}
+
+std::vector<int> sorted_union(const nlohmann::json& a, const nlohmann::json& b) {
+  std::vector<int> out;
+  for (const auto& v : a) out.push_back(v.get<int>());
+  for (const auto& v : b) out.push_back(v.get<int>());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The contract, field by field, on the crate (10 nodes, 6 arcs, 2 trees: derived by hand in
+// tests/plan/geometric_plan_test.cpp).
+TEST(CliPlan, CrateJsonFollowsTheContract) {
+  const nlohmann::json j = plan_json({crate()});
+  EXPECT_EQ(j["assembly"], "crate");
+  EXPECT_EQ(j["parts"], nlohmann::json({"box", "cargo", "lid", "screw1", "screw2"}));
+  EXPECT_EQ(j["method"], "generate-test");
+  const nlohmann::json& nodes = j["graph"]["nodes"];
+  ASSERT_EQ(nodes.size(), 10U);
+  EXPECT_EQ(nodes[0], nlohmann::json({0, 1, 2, 3, 4}));  // node 0 is the whole assembly
+  for (const auto& n : nodes) EXPECT_TRUE(std::is_sorted(n.begin(), n.end())) << n;
+  const nlohmann::json& arcs = j["graph"]["arcs"];
+  ASSERT_EQ(arcs.size(), 6U);
+  for (const auto& a : arcs) {
+    // moving ∪ still is the arc's node, disjointly.
+    EXPECT_EQ(sorted_union(a["moving"], a["still"]),
+              nodes[a["node"].get<std::size_t>()].get<std::vector<int>>())
+        << a;
+    const std::string type = a["motion"]["type"];
+    if (type == "translation") {
+      EXPECT_EQ(a["motion"]["direction"].size(), 3U);
+    } else {
+      EXPECT_EQ(type, "twist") << a;
+      EXPECT_EQ(a["motion"]["axis"], nlohmann::json({-1, 0, 0}));
+      EXPECT_EQ(a["motion"]["pitch"], 1);
+      EXPECT_EQ(a["motion"]["axis_point"].size(), 3U);
+    }
+  }
+  EXPECT_EQ(j["counts"], nlohmann::json({{"nodes", 10}, {"arcs", 6}, {"trees", "2"}}));
+  // The sequence: first removal first; screw2, screw1, lid, cargo (§1.2 read backwards).
+  const nlohmann::json& seq = j["sequence"];
+  ASSERT_EQ(seq.size(), 4U);
+  EXPECT_EQ(seq[0]["moving"], nlohmann::json({4}));
+  EXPECT_EQ(seq[1]["moving"], nlohmann::json({3}));
+  EXPECT_EQ(seq[2]["moving"], nlohmann::json({2}));
+  EXPECT_EQ(seq[3]["moving"], nlohmann::json({1}));
+  EXPECT_EQ(seq[3]["still"], nlohmann::json({0}));
+  EXPECT_FALSE(j.contains("reason"));
+  for (const char* k : {"seconds", "geometric_calls", "sweeps", "sweep_cache_hits",
+                        "separable_calls", "path_queries", "candidates"}) {
+    EXPECT_TRUE(j["stats"].contains(k)) << k;
+  }
+  EXPECT_EQ(j["stats"]["separable_calls"], j["stats"]["candidates"]);
+  EXPECT_EQ(j["stats"]["path_queries"], 0);
+}
+
+TEST(CliPlan, WordsInAssemblyOrder) {
+  const RunResult r = run_cli({"plan", crate()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const std::vector<std::string> out = lines(r.out);
+  ASSERT_GE(out.size(), 6U) << r.out;
+  EXPECT_EQ(out[0], "Assembly sequence for crate (5 parts, 4 steps):");
+  expect_matches(out[1], "^  1\\. Add cargo to box from (the left|above)");
+  expect_matches(out[2], "^  2\\. Add lid to box and cargo from ");
+  EXPECT_EQ(out[3],
+            "  3. Screw screw1 into box, cargo and lid from the left (-x) (twist about x through "
+            "(0, 15, 5), pitch 1).");
+  expect_matches(out[4], "^  4\\. Screw screw2 into box, cargo, lid and screw1 from the left");
+  expect_matches(out[5], "^AND/OR graph: 10 nodes, 6 AND-arcs, 2 AND-trees\\. [0-9]+ SEPARABLE calls");
+}
+
+TEST(CliPlan, ThreadedPegNeedsTwists) {
+  const nlohmann::json hybrid = plan_json({simple_assembly(), "--motions", "hybrid"});
+  bool twist = false;
+  for (const auto& op : hybrid["sequence"]) twist = twist || op["motion"]["type"] == "twist";
+  EXPECT_TRUE(twist);
+  const nlohmann::json translations = plan_json({simple_assembly(), "--motions", "translations"});
+  EXPECT_TRUE(translations["sequence"].empty());
+  EXPECT_EQ(translations["counts"]["trees"], "0");
+  EXPECT_FALSE(translations["reason"].get<std::string>().empty());
+  const RunResult words = run_cli({"plan", simple_assembly(), "--motions", "translations"});
+  EXPECT_EQ(words.status, 0);
+  expect_matches(words.out, "^No assembly sequence for simple: ");
+}
+
+TEST(CliPlan, GraphOneStopsAtTheFirstTree) {
+  const nlohmann::json j = plan_json({crate(), "--graph", "one"});
+  EXPECT_EQ(j["counts"]["trees"], "1");
+  EXPECT_EQ(j["sequence"].size(), 4U);
+  EXPECT_LE(j["counts"]["arcs"].get<int>(), 4);
+}
+
+TEST(CliPlan, DotPictureHasABoxPerNodeAndADotPerArc) {
+  const TempDir dir;
+  const std::string dot = (dir.path() / "crate.dot").string();
+  const RunResult r = run_cli({"plan", crate(), "--dot", dot, "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(dot);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.rfind("digraph \"crate\" {", 0), 0U) << text;
+  const auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = 0; (at = text.find(what, at)) != std::string::npos; ++at) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("shape=point"), 6U);
+  EXPECT_EQ(count("[label=\"box\\ncargo\\nlid\\nscrew1\\nscrew2\"]"), 1U);
+  EXPECT_EQ(count("arrowhead=none"), 6U);
+  EXPECT_EQ(text.back(), '\n');
+}
+
+// Recorded answers: the cargo, locally free in {box, cargo, lid} but swept into the lid, is
+// declared movable: one node ({box, lid}) and two arcs more, 4 trees (see
+// tests/plan/geometric_plan_test.cpp for the derivation).
+TEST(CliPlan, AnswersFileChangesTheGraph) {
+  const TempDir dir;
+  const std::string answers = dir.file(
+      "answers.json",
+      R"([{"first": ["cargo"], "second": ["box", "lid"], "answer": "movable"}])");
+  const nlohmann::json j = plan_json({crate(), "--path-planner", "answers=" + answers});
+  EXPECT_EQ(j["counts"], nlohmann::json({{"nodes", 11}, {"arcs", 8}, {"trees", "4"}}));
+  int unspecified = 0;
+  for (const auto& a : j["graph"]["arcs"]) unspecified += a["motion"]["type"] == "unspecified";
+  EXPECT_EQ(unspecified, 1);
+  EXPECT_GE(j["stats"]["path_queries"].get<int>(), 1);
+  // A bad answers file is bad input, named.
+  const std::string bad = dir.file("bad.json", R"([{"first": ["hat"], "second": ["box"], "answer": "movable"}])");
+  expect_bad_input(run_cli({"plan", crate(), "--path-planner", "answers=" + bad}), {"bad.json", "hat"});
+}
+
+// A person answers through a pipe: a typo is asked again, "movable" is taken, and at the end of
+// input the remaining questions are answered "not known" without asking. The first question
+// is the whole crate's first locally free, swept-blocked candidate: the cargo against the rest.
+TEST(CliPlan, AskReadsAnswersFromAPipe) {
+  std::vector<std::string> args = {"plan", crate(), "--path-planner", "ask", "--json", "-"};
+  const RunResult r = run_cli(args, "mvable\nmovable\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_NE(r.err.find("first:  cargo\n  second: box, lid, screw1, screw2"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("Please answer"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("end of input"), std::string::npos) << r.err;
+  // One answer "movable": the cargo leaves the whole crate by an unspecified path.
+  int unspecified = 0;
+  for (const auto& a : j["graph"]["arcs"]) {
+    if (a["motion"]["type"] != "unspecified") continue;
+    ++unspecified;
+    EXPECT_EQ(a["node"], 0);
+    EXPECT_EQ(a["moving"], nlohmann::json({1}));
+  }
+  EXPECT_EQ(unspecified, 1);
+}
+
+TEST(CliPlan, RefusesInterferingPartsByName) {
+  const TempDir dir;
+  fs::create_directory(dir.path() / "pair");
+  const std::string cube =
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+      "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\n"
+      "f 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+  std::string shifted;
+  for (const std::string& line : lines(cube)) {
+    double x = 0, y = 0, z = 0;
+    if (std::sscanf(line.c_str(), "v %lf %lf %lf", &x, &y, &z) == 3) {
+      shifted += "v " + std::to_string(x + 0.5) + " " + std::to_string(y) + " " +
+                 std::to_string(z) + "\n";
+    } else {
+      shifted += line + "\n";
+    }
+  }
+  std::ofstream(dir.path() / "pair" / "left.obj") << "o left\n" << cube;
+  std::ofstream(dir.path() / "pair" / "right.obj") << "o right\n" << shifted;
+  const std::string pair = (dir.path() / "pair").string();
+  expect_bad_input(run_cli({"plan", pair}), {"'left'", "'right'", "interpenetrate",
+                                             "--allow-interference"});
+  const RunResult allowed = run_cli({"plan", pair, "--allow-interference"});
+  EXPECT_EQ(allowed.status, 0) << allowed.err;
+  EXPECT_NE(allowed.err.find("grasp: warning: "), std::string::npos) << allowed.err;
+  EXPECT_NE(allowed.err.find("'left' and 'right'"), std::string::npos) << allowed.err;
+}
+
+TEST(CliPlan, BadOptionsAreUsageErrors) {
+  expect_bad_input(run_cli({"plan", crate(), "--motions", "wiggle"}), {"--motions"});
+  expect_bad_input(run_cli({"plan", crate(), "--graph", "some"}), {"--graph"});
+  expect_bad_input(run_cli({"plan", crate(), "--method", "partition"}),
+                   {"partition", "generate-test"});
+  expect_bad_input(run_cli({"plan", crate(), "--path-planner", "oracle"}), {"oracle", "ask"});
+  expect_bad_input(run_cli({"plan", crate(), "--tolerance", "-1"}), {"--tolerance"});
+  const RunResult help = run_cli({"plan", "--help"});
+  EXPECT_EQ(help.status, 0);
+  for (const char* option : {"--method", "--motions", "--connected", "--no-connected", "--graph",
+                             "--path-planner", "--json", "--dot", "--allow-interference"}) {
+    EXPECT_NE(help.out.find(option), std::string::npos) << option;
+  }
+}
+
+TEST(CliPlan, DeterministicJsonApartFromTimes) {
+  nlohmann::json a = plan_json({crate()});
+  nlohmann::json b = plan_json({crate(), "--threads", "1"});
+  a.erase("stats");
+  b.erase("stats");
+  EXPECT_EQ(a.dump(), b.dump());
 }
 
 }  // namespace
