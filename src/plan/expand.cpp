@@ -65,6 +65,7 @@ class Expander {
     }
     DecomposeResult d = decomposer_.decompose(graph_, parts, rq_);
     ++r_.stats.nodes_expanded;
+    if (d.feasible.empty() && !d.interrupted) r_.stuck.push_back(parts);
     r_.stats.candidates += d.stats.candidates;
     for (std::string& w : d.warnings) r_.warnings.push_back(std::move(w));
     if (d.interrupted) stop();

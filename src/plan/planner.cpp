@@ -41,9 +41,25 @@ PlanResult plan(const Assembly& assembly, const ConnectionGraph& graph,
   r.reason = std::move(e.reason);
   r.warnings = std::move(e.warnings);
   r.sequence = first_sequence(r.graph);
-  if (r.sequence.empty() && graph.part_count > 1 && r.status == ExpandStatus::complete) {
+  if (r.sequence.empty() && graph.part_count > 1 && r.status != ExpandStatus::interrupted) {
     r.status = ExpandStatus::no_sequence;
-    r.reason = "no feasible disassembly tree: some subassembly cannot be taken apart";
+    // Name the smallest subassembly that cannot be taken apart at all: the user's first lead.
+    const PartSet* smallest = nullptr;
+    for (const PartSet& s : e.stuck)
+      if (smallest == nullptr || s.size() < smallest->size()) smallest = &s;
+    if (smallest != nullptr) {
+      std::string names;
+      const std::vector<int> m = smallest->members();
+      for (std::size_t k = 0; k < m.size(); ++k) {
+        if (k > 0) names += k + 1 == m.size() ? " and " : ", ";
+        names += assembly.parts[static_cast<std::size_t>(m[k])].name;
+      }
+      r.reason = names + " cannot be taken apart: every split is locally fixed, or every " +
+                 "motion tried collides (motions: " + std::string(to_string(options.motions)) +
+                 ")";
+    } else {
+      r.reason = "no feasible disassembly tree: some subassembly cannot be taken apart";
+    }
   }
   r.stats.expand = e.stats;
   r.stats.separable = separable.stats();

@@ -656,7 +656,7 @@ TEST(CliPlan, ThreadedPegNeedsTwists) {
   EXPECT_FALSE(translations["reason"].get<std::string>().empty());
   const RunResult words = run_cli({"plan", simple_assembly(), "--motions", "translations"});
   EXPECT_EQ(words.status, 0);
-  expect_matches(words.out, "^No assembly sequence for simple: ");
+  expect_matches(words.out, "^No assembly sequence for simple: block2 and peg cannot be taken apart");
 }
 
 TEST(CliPlan, GraphOneStopsAtTheFirstTree) {

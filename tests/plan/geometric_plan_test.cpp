@@ -141,6 +141,9 @@ TEST(GeometricPlan, SimpleNeedsTheScrewMotion) {
   EXPECT_TRUE(translations.sequence.empty());
   EXPECT_EQ(translations.status, ExpandStatus::no_sequence);
   EXPECT_EQ(translations.graph.tree_count_string(), "0");
+  // The reason names the subassembly that cannot come apart.
+  EXPECT_EQ(translations.reason.rfind("block2 and peg cannot be taken apart", 0), 0U)
+      << translations.reason;
   // block1 still lifts off; the peg never leaves block2.
   EXPECT_EQ(arc_names(a, translations.graph),
             (std::set<std::string>{"block1,block2,peg | block1"}));

@@ -59,6 +59,9 @@ struct ExpandResult {
   std::string reason;  // for no_sequence / interrupted
   std::vector<std::string> warnings;
   ExpandStats stats;
+  // Subassemblies of two or more parts that were decomposed and have no feasible partitioning
+  // at all, in the order they were met: why a sequence is missing.
+  std::vector<PartSet> stuck;
 };
 
 // Expands the whole assembly (all graph.part_count parts). Throws grasp::Error on misuse.
