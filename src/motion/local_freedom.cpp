@@ -342,11 +342,25 @@ std::vector<PartSymmetry> motion_symmetries(const Assembly& assembly, const Conn
   if (static_cast<int>(assembly.parts.size()) != s.universe()) {
     throw Error(assembly.source, "motion_symmetries: part set of wrong size");
   }
+  std::vector<PartSymmetry> parts(assembly.parts.size());
+  for (int i = 0; i < s.universe(); ++i) {
+    if (s.contains(i) || t.contains(i))
+      parts[static_cast<std::size_t>(i)] = part_symmetry(assembly.parts[static_cast<std::size_t>(i)],
+                                                         g.tolerance, options.angular_tolerance);
+  }
+  return motion_symmetries(parts, g, s, t, options);
+}
+
+std::vector<PartSymmetry> motion_symmetries(const std::vector<PartSymmetry>& part_symmetries,
+                                            const ConnectionGraph& g, const PartSet& s,
+                                            const PartSet& t, const FreedomOptions& options) {
+  if (static_cast<int>(part_symmetries.size()) != s.universe())
+    throw Error("motion_symmetries: one symmetry per part needed");
+  check_sets(g, s, t, "motion_symmetries");
   const double cos_tol = std::cos(options.angular_tolerance);
   std::vector<PartSymmetry> in, out;
   for (int i = 0; i < s.universe(); ++i) {
-    const PartSymmetry sym = part_symmetry(assembly.parts[static_cast<std::size_t>(i)],
-                                           g.tolerance, options.angular_tolerance);
+    const PartSymmetry& sym = part_symmetries[static_cast<std::size_t>(i)];
     if (s.contains(i)) in.push_back(sym);
     if (t.contains(i)) out.push_back(sym);
   }

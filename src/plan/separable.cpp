@@ -115,8 +115,12 @@ std::vector<Motion> GeometricSeparability::useful_motions(const PartSet& moving,
     // of §3.3.3 (its screws); rigid: always, special cases first.
     if (rigid || has_axial_contact(contacts, /*threads_only=*/true)) {
       const TwistCone f = twist_freedom(g, moving, touching, fo);
+      if (rigid && symmetries_.empty()) {
+        for (const Part& p : assembly_->parts)
+          symmetries_.push_back(part_symmetry(p, g.tolerance, fo.angular_tolerance));
+      }
       const std::vector<PartSymmetry> syms =
-          rigid ? motion_symmetries(*assembly_, g, moving, still, fo) : std::vector<PartSymmetry>{};
+          rigid ? motion_symmetries(symmetries_, g, moving, still, fo) : std::vector<PartSymmetry>{};
       for (const Twist& t : useful_twists(f, syms, tol, fo.angular_tolerance)) {
         const Motion m = Motion::from_twist(t, tol);
         // Hybrid keeps the screws of the threads; rigid every kind.

@@ -125,6 +125,11 @@ struct TwistCone {
                                                           const ConnectionGraph& g,
                                                           const PartSet& s, const PartSet& t,
                                                           const FreedomOptions& options = {});
+// The same from the parts' symmetries (part_symmetry of every part, index by index), computed
+// once by a caller that asks for many subassemblies.
+[[nodiscard]] std::vector<PartSymmetry> motion_symmetries(
+    const std::vector<PartSymmetry>& part_symmetries, const ConnectionGraph& g, const PartSet& s,
+    const PartSet& t, const FreedomOptions& options = {});
 // Whether t is a pure rotation (|pitch| ≤ `tolerance`, a length per turn) about an axis of one of
 // the symmetries (within `tolerance` and `angular_tolerance`), or about any line through a point
 // of symmetry: such a motion maps the set into itself.

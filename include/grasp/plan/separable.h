@@ -93,6 +93,7 @@ class GeometricSeparability final : public SeparabilityTest {
   Sweeper sweeper_;
   std::vector<double> volume_;
   std::vector<PartSet> neighbours_;
+  std::vector<PartSymmetry> symmetries_;  // per part; computed on first use (rigid model)
   SeparableStats stats_;
   std::map<std::pair<PartSet, PartSet>, std::vector<Motion>> freedom_cache_;
   std::vector<std::pair<PartSet, PartSet>> constrained_;
