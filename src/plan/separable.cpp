@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "grasp/model/error.h"
 #include "grasp/motion/useful_directions.h"
