@@ -2,15 +2,52 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <unordered_map>
 
 #include "grasp/model/error.h"
 #include "motion/detail/exact_cone.h"
 
 namespace grasp {
 
+struct ConeCache::Impl {
+  struct Hash {
+    std::size_t operator()(const std::vector<double>& v) const {
+      std::size_t h = v.size();
+      for (double x : v) h = h * 1099511628211ULL ^ std::hash<double>{}(x);
+      return h;
+    }
+  };
+  std::unordered_map<std::vector<double>, detail::ExactCone, Hash> cones;
+  std::int64_t hits = 0, misses = 0;
+};
+
+ConeCache::ConeCache() : impl_(std::make_unique<Impl>()) {}
+ConeCache::~ConeCache() = default;
+std::int64_t ConeCache::hits() const { return impl_->hits; }
+std::int64_t ConeCache::misses() const { return impl_->misses; }
+
 namespace {
 
 using Eigen::MatrixXd;
+
+// detail::exact_cone through the options' cache, when there is one. The key is the matrix's
+// shape and entries, exactly.
+detail::ExactCone cached_exact_cone(const MatrixXd& a, const FreedomOptions& options) {
+  if (options.cache == nullptr) return detail::exact_cone(a);
+  std::vector<double> key;
+  key.reserve(static_cast<std::size_t>(a.size()) + 1);
+  key.push_back(static_cast<double>(a.cols()));
+  for (Eigen::Index i = 0; i < a.rows(); ++i)
+    for (Eigen::Index j = 0; j < a.cols(); ++j) key.push_back(a(i, j));
+  ConeCache::Impl& c = options.cache->impl();
+  if (auto it = c.cones.find(key); it != c.cones.end()) {
+    ++c.hits;
+    return it->second;
+  }
+  ++c.misses;
+  return c.cones.emplace(std::move(key), detail::exact_cone(a)).first->second;
+}
 using Eigen::VectorXd;
 
 // Merges rows whose directions are within the angular tolerance (DESIGN.md): a row within the
@@ -18,15 +55,16 @@ using Eigen::VectorXd;
 // becomes exactly its opposite, so that a face pair meant to be parallel gives an exact
 // lineality instead of a sliver. Rows are normalised; zero rows are dropped. Quadratic in the
 // number of rows, which the merging itself keeps small.
-std::vector<VectorXd> merge_directions(const std::vector<VectorXd>& rows, double angular_tolerance) {
+template <class Row>
+std::vector<Row> merge_directions(const std::vector<Row>& rows, double angular_tolerance) {
   const double cos_tol = std::cos(angular_tolerance);
-  std::vector<VectorXd> reps;
-  for (const VectorXd& r : rows) {
+  std::vector<Row> reps;
+  for (const Row& r : rows) {
     const double norm = r.norm();
     if (norm == 0.0) continue;
-    const VectorXd u = r / norm;
+    const Row u = r / norm;
     bool merged = false;
-    for (VectorXd& rep : reps) {
+    for (Row& rep : reps) {
       const double c = rep.dot(u);
       if (c >= cos_tol) {
         merged = true;
@@ -35,8 +73,8 @@ std::vector<VectorXd> merge_directions(const std::vector<VectorXd>& rows, double
       if (c <= -cos_tol) {
         // Keep an exact opposite so that the pair spans a lineality exactly.
         bool have_opposite = false;
-        for (const VectorXd& other : reps) have_opposite = have_opposite || other == -rep;
-        if (!have_opposite) reps.push_back(-rep);
+        for (const Row& other : reps) have_opposite = have_opposite || other == -rep;
+        if (!have_opposite) reps.push_back(Row(-rep));
         merged = true;
         break;
       }
@@ -47,7 +85,8 @@ std::vector<VectorXd> merge_directions(const std::vector<VectorXd>& rows, double
 }
 
 // Clears entries that are round-off relative to `scale`.
-void clear_roundoff(VectorXd& r, double scale, double relative_zero) {
+template <class Row>
+void clear_roundoff(Row& r, double scale, double relative_zero) {
   for (Eigen::Index j = 0; j < r.size(); ++j) {
     if (std::abs(r[j]) <= relative_zero * scale) r[j] = 0.0;
   }
@@ -75,8 +114,6 @@ std::vector<VectorXd> reduce_rays(const std::vector<VectorXd>& rays,
   }
   return out;
 }
-
-VectorXd to_x(const Vec3& v) { return VectorXd(v); }
 
 TranslationCone::Kind kind_of(std::size_t lineality, std::size_t rays) {
   using K = TranslationCone::Kind;
@@ -107,21 +144,25 @@ void check_sets(const ConnectionGraph& g, const PartSet& s, const PartSet& t, co
 // The exact cone of {x : (rows·basis) x ≥ 0}, mapped back to 6-D twists.
 TwistCone restricted_cone(const std::vector<PointPlaneConstraint>& constraints,
                           const MatrixXd& basis, const FreedomOptions& options) {
-  std::vector<VectorXd> rows;
+  // Rows of at most 6 entries on the stack: this runs once per subassembly tested, and heap
+  // vectors made allocation the largest cost of planning (perf, 21-part transmission).
+  using Row = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+  std::vector<Row> rows;
+  rows.reserve(constraints.size());
   for (const PointPlaneConstraint& c : constraints) {
     Vec6 row;
     row << c.normal, c.point.cross(c.normal);
-    VectorXd r = basis.transpose() * row;
+    Row r = basis.transpose() * row;
     // Round-off is measured against the full row: a row that the restriction annihilates
     // (a cylinder's row on its own axial motions) must become exactly zero.
     const double scale = row.norm() * basis.colwise().norm().maxCoeff();
     clear_roundoff(r, scale, options.relative_zero);
     rows.push_back(r);
   }
-  const std::vector<VectorXd> merged = merge_directions(rows, options.angular_tolerance);
+  const std::vector<Row> merged = merge_directions(rows, options.angular_tolerance);
   MatrixXd a(static_cast<Eigen::Index>(merged.size()), basis.cols());
   for (std::size_t i = 0; i < merged.size(); ++i) a.row(static_cast<Eigen::Index>(i)) = merged[i];
-  const detail::ExactCone cone = detail::exact_cone(a);
+  const detail::ExactCone cone = cached_exact_cone(a, options);
   std::vector<VectorXd> lin, rays;
   for (const VectorXd& l : cone.lineality) lin.push_back(basis * l);
   for (const VectorXd& r : cone.rays) rays.push_back(basis * r);
@@ -200,22 +241,23 @@ bool TranslationCone::contains(const Vec3& d, double eps) const {
 
 TranslationCone translational_freedom(const std::vector<Vec3>& normals,
                                       const FreedomOptions& options) {
-  std::vector<VectorXd> rows;
+  std::vector<Vec3> rows;
+  rows.reserve(normals.size());
   for (const Vec3& n : normals) {
-    VectorXd r = to_x(n);
+    Vec3 r = n;
     clear_roundoff(r, n.cwiseAbs().maxCoeff(), options.relative_zero);
     rows.push_back(r);
   }
-  const std::vector<VectorXd> merged = merge_directions(rows, options.angular_tolerance);
+  const std::vector<Vec3> merged = merge_directions(rows, options.angular_tolerance);
   MatrixXd a(static_cast<Eigen::Index>(merged.size()), 3);
   for (std::size_t i = 0; i < merged.size(); ++i) a.row(static_cast<Eigen::Index>(i)) = merged[i];
-  const detail::ExactCone cone = detail::exact_cone(a);
+  const detail::ExactCone cone = cached_exact_cone(a, options);
   const std::vector<VectorXd> lin = orthonormalize(cone.lineality);
   const std::vector<VectorXd> rays = reduce_rays(cone.rays, lin);
   TranslationCone out;
   for (const VectorXd& l : lin) out.lineality.emplace_back(l);
   for (const VectorXd& r : rays) out.rays.emplace_back(r);
-  for (const VectorXd& n : merged) out.normals.emplace_back(n);
+  for (const Vec3& n : merged) out.normals.push_back(n);
   out.kind = kind_of(out.lineality.size(), out.rays.size());
   return out;
 }

@@ -80,6 +80,7 @@ GeometricSeparability::GeometricSeparability(const Assembly& assembly,
   const int n = static_cast<int>(assembly.parts.size());
   if (graph.part_count != n)
     throw Error(assembly.source, "SEPARABLE: the connection graph is of another assembly");
+  options_.freedom.cache = &cones_;
   for (const Part& p : assembly.parts) volume_.push_back(std::abs(p.mesh.volume()));
   neighbours_.assign(static_cast<std::size_t>(n), PartSet(n));
   for (const Link& l : graph.links) {
@@ -132,6 +133,8 @@ std::vector<Motion> GeometricSeparability::useful_motions(const PartSet& moving,
     }
   }
   stats_.freedom_seconds += seconds_since(t0);
+  stats_.exact_cones = cones_.misses();
+  stats_.exact_cone_hits = cones_.hits();
   freedom_cache_.emplace(std::move(key), motions);
   return motions;
 }

@@ -169,5 +169,27 @@ TEST(TranslationCone, NearlyParallelNormalsAreMerged) {
             K::point);
 }
 
+// The cache changes nothing but the work: the same cones with and without it, and a repeated
+// matrix is converted once.
+TEST(ConeCache, SameConesFewerConversions) {
+  const std::vector<std::vector<Vec3>> cases = {
+      {Vec3::UnitZ()},
+      {Vec3::UnitZ(), -Vec3::UnitZ(), Vec3::UnitX()},
+      {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()},
+      {Vec3::UnitZ()}};
+  ConeCache cache;
+  FreedomOptions cached;
+  cached.cache = &cache;
+  for (const std::vector<Vec3>& normals : cases) {
+    const TranslationCone a = translational_freedom(normals);
+    const TranslationCone b = translational_freedom(normals, cached);
+    EXPECT_EQ(a.kind, b.kind);
+    EXPECT_EQ(a.rays, b.rays);
+    EXPECT_EQ(a.lineality, b.lineality);
+  }
+  EXPECT_EQ(cache.misses(), 3);
+  EXPECT_EQ(cache.hits(), 1);
+}
+
 }  // namespace
 }  // namespace grasp

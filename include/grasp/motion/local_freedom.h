@@ -15,6 +15,8 @@
 // in the number of constraints k for the fixed dimension 3 or 6.
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,27 @@
 
 namespace grasp {
 
+// A memo of the exact H→V conversions, keyed by the merged constraint matrix exactly as it goes
+// into cddlib: the many subassemblies a planner asks about share few distinct sets of contact
+// normals (a bolt's, a box face's), so most conversions are found here. Owned by the caller
+// (SEPARABLE keeps one per planning run); not thread-safe. Why: on the 21-part transmission
+// (32 082 SEPARABLE calls, most of them locally fixed) cddlib's GMP arithmetic took most of the
+// planning time (perf), for a few hundred distinct matrices.
+class ConeCache {
+ public:
+  ConeCache();
+  ~ConeCache();
+  ConeCache(const ConeCache&) = delete;
+  ConeCache& operator=(const ConeCache&) = delete;
+  [[nodiscard]] std::int64_t hits() const;
+  [[nodiscard]] std::int64_t misses() const;
+  struct Impl;
+  [[nodiscard]] Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 struct FreedomOptions {
   // Largest angle (radians) between two constraint normals that are merged into one
   // (the contact module's ContactOptions::angular_tolerance default).
@@ -36,6 +59,9 @@ struct FreedomOptions {
   // Use the special cases of §3.3.3 (cylindrical and threaded contacts) before the general
   // 6-D computation; off: always the general computation (the special cases' test oracle).
   bool special_cases = true;
+  // Where to remember exact conversions (optional, not owned); results are identical with and
+  // without it.
+  ConeCache* cache = nullptr;
 };
 
 // A contact between S and A∖S, and whether S holds the link's part `a` (whose view the

@@ -67,6 +67,8 @@ struct SeparableStats {
   std::int64_t motions_swept = 0;       // VALID-MOTION calls (a side along one motion)
   std::int64_t path_queries = 0;        // PATH-PLAN calls
   std::int64_t constrained_pruned = 0;  // rejected by an earlier Constrained answer
+  std::int64_t exact_cones = 0;         // cddlib conversions run (the rest: ConeCache hits)
+  std::int64_t exact_cone_hits = 0;
   double freedom_seconds = 0.0, sweep_seconds = 0.0, path_seconds = 0.0;
 };
 
@@ -95,6 +97,7 @@ class GeometricSeparability final : public SeparabilityTest {
   std::vector<PartSet> neighbours_;
   std::vector<PartSymmetry> symmetries_;  // per part; computed on first use (rigid model)
   SeparableStats stats_;
+  ConeCache cones_;
   std::map<std::pair<PartSet, PartSet>, std::vector<Motion>> freedom_cache_;
   std::vector<std::pair<PartSet, PartSet>> constrained_;
 };
