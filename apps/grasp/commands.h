@@ -10,6 +10,7 @@
 #include <string>
 
 #include "console.h"
+#include "grasp/contact/connection_graph.h"
 #include "grasp/io/load.h"
 
 namespace grasp::cli {
@@ -61,5 +62,8 @@ void add_plan_command(CLI::App& app, PlanArgs& args);
 
 // Loads the assembly with a progress line and prints the loader's warnings.
 [[nodiscard]] LoadResult load_with_progress(const InputArgs& input, const Console& console);
+// Warns about thread declarations that matched no contact (a misplaced point, a missing hole).
+void warn_unused_threads(const Assembly& assembly, const ConnectionGraph& graph,
+                         const Console& console);
 
 }  // namespace grasp::cli

@@ -79,6 +79,7 @@ int run_contacts(const ContactsArgs& args, const Console& console) {
     options.progress = [&progress](double f) { progress.update("contacts", f); };
     graph = complete_assembly(assembly, options);
   }
+  warn_unused_threads(assembly, graph, console);
   {
     // Interference means the model is wrong (or the tolerance too small): the contacts found are
     // still printed, but the user must know the blocking relations built on them are suspect.

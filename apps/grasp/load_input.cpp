@@ -1,6 +1,8 @@
+#include <cstdio>
 #include <string>
 
 #include "commands.h"
+#include "grasp/contact/connection_graph.h"
 
 namespace grasp::cli {
 
@@ -14,6 +16,17 @@ LoadResult load_with_progress(const InputArgs& input, const Console& console) {
   progress.finish();
   for (const std::string& w : result.warnings) console.warning(w);
   return result;
+}
+
+void warn_unused_threads(const Assembly& assembly, const ConnectionGraph& graph,
+                         const Console& console) {
+  for (int k : unused_thread_declarations(assembly, graph)) {
+    const ThreadDeclaration& th = assembly.threads[static_cast<std::size_t>(k)];
+    char point[96];
+    std::snprintf(point, sizeof point, "(%g, %g, %g)", th.point.x(), th.point.y(), th.point.z());
+    console.warning(assembly.source + ": thread declaration " + std::to_string(k + 1) + " at " +
+                    point + " lies on no cylindrical contact between two parts; it is ignored");
+  }
 }
 
 }  // namespace grasp::cli

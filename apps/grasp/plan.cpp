@@ -141,6 +141,7 @@ int run_plan(const PlanArgs& args, const Console& console) {
     contact_options.progress = [&progress](double f) { progress.update("contacts", f); };
     graph = complete_assembly(assembly, contact_options);
   }
+  warn_unused_threads(assembly, graph, console);
   std::vector<Interference> interferences;
   {
     Progress progress(console);

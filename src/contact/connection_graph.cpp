@@ -32,4 +32,24 @@ std::size_t ConnectionGraph::constraint_count() const {
   return k;
 }
 
+std::vector<int> unused_thread_declarations(const Assembly& assembly,
+                                            const ConnectionGraph& graph) {
+  std::vector<int> unused;
+  for (std::size_t k = 0; k < assembly.threads.size(); ++k) {
+    const ThreadDeclaration& th = assembly.threads[k];
+    bool used = false;
+    for (const Link& l : graph.links) {
+      for (const Contact& c : l.contacts) {
+        // A threaded contact keeps the declared point moved radially onto its surface, within
+        // the matching slack of the contact rule (2% of the radius, or the tolerance).
+        if (c.type != ContactType::threaded || c.pitch != th.pitch || c.hand != th.hand) continue;
+        const double slack = std::max(graph.tolerance, 0.02 * c.radius);
+        used = used || (c.thread_point - th.point).norm() <= slack * (1.0 + 1e-9);
+      }
+    }
+    if (!used) unused.push_back(static_cast<int>(k));
+  }
+  return unused;
+}
+
 }  // namespace grasp

@@ -755,6 +755,25 @@ TEST(CliPlan, RefusesInterferingPartsByName) {
   EXPECT_NE(allowed.err.find("'left' and 'right'"), std::string::npos) << allowed.err;
 }
 
+// A thread declared where no cylindrical contact is: warned by number and point, then ignored.
+TEST(CliPlan, MisplacedThreadIsWarned) {
+  const TempDir dir;
+  std::ifstream in(simple_assembly());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string good = "\"point\": [20, 0, 20]";
+  ASSERT_NE(text.find(good), std::string::npos);
+  text.replace(text.find(good), good.size(), "\"point\": [20, 0, 35]");
+  const std::string file = dir.file("moved.grasp.json", text);
+  const RunResult r = run_cli({"plan", file, "--quiet"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("grasp: warning: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("thread declaration 1 at (20, 0, 35) lies on no cylindrical contact"),
+            std::string::npos)
+      << r.err;
+  // Without its thread the peg is a smooth pin and slides out.
+  EXPECT_NE(r.out.find("Add peg"), std::string::npos) << r.out;
+}
+
 TEST(CliPlan, BadOptionsAreUsageErrors) {
   expect_bad_input(run_cli({"plan", crate(), "--motions", "wiggle"}), {"--motions"});
   expect_bad_input(run_cli({"plan", crate(), "--graph", "some"}), {"--graph"});

@@ -114,6 +114,18 @@ INSTANTIATE_TEST_SUITE_P(JsonAndStep, CrateExample,
                          ::testing::Values("crate.grasp.json", "crate.step"),
                          [](const auto& p) { return p.index == 0 ? "json" : "step"; });
 
+// Every bundled declaration matches its thread; a point moved off the peg's surface matches none.
+TEST(Examples, UnusedThreadDeclarationsAreFound) {
+  for (const char* file : {"simple.grasp.json", "crate.grasp.json"}) {
+    const Assembly a = load_assembly(data(file)).assembly;
+    EXPECT_TRUE(unused_thread_declarations(a, complete_assembly(a)).empty()) << file;
+  }
+  Assembly moved = load_assembly(data("simple.grasp.json")).assembly;
+  ASSERT_EQ(moved.threads.size(), 1U);
+  moved.threads[0].point = Vec3(20, 0, 30);  // 30 from the axis: off the radius-20 thread
+  EXPECT_EQ(unused_thread_declarations(moved, complete_assembly(moved)), std::vector<int>{0});
+}
+
 TEST(Examples, BlocksObjIsABridge) {
   // Slab, two piers on it, a deck on the piers, a capstone on the deck; all face to face.
   const Assembly a = load_assembly(data("blocks.obj")).assembly;

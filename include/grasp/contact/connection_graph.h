@@ -103,4 +103,10 @@ struct ContactOptions {
 [[nodiscard]] ConnectionGraph complete_assembly(const Assembly& assembly,
                                                 const ContactOptions& options = {});
 
+// The thread declarations (indices into assembly.threads) that made no contact threaded: their
+// point lies on no cylindrical contact between two parts, so they were ignored — almost always
+// a misplaced point or a missing hole (the CLI warns).
+[[nodiscard]] std::vector<int> unused_thread_declarations(const Assembly& assembly,
+                                                          const ConnectionGraph& graph);
+
 }  // namespace grasp
