@@ -23,8 +23,16 @@ int AndOrGraph::add_node(const PartSet& parts) {
   if (added) {
     nodes_.push_back(parts);
     out_.emplace_back();
+    unit_.push_back(false);
   }
   return it->second;
+}
+
+void AndOrGraph::mark_unit(int node) {
+  if (node < 0 || node >= node_count()) throw Error("AndOrGraph: no such node");
+  if (!out_[static_cast<std::size_t>(node)].empty())
+    throw Error("AndOrGraph: a node with arcs cannot be a unit");
+  unit_[static_cast<std::size_t>(node)] = true;
 }
 
 int AndOrGraph::find(const PartSet& parts) const {
@@ -62,7 +70,7 @@ std::vector<mpz_class> AndOrGraph::tree_counts() const {
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return size[a] < size[b]; });
   std::vector<mpz_class> trees(nodes_.size());
   for (int i : order) {
-    if (size[i] == 1) {
+    if (size[i] == 1 || unit_[static_cast<std::size_t>(i)]) {
       trees[i] = 1;
       continue;
     }

@@ -1,5 +1,6 @@
 #include "grasp/plan/expand.h"
 
+#include <functional>
 #include <unordered_map>
 #include <utility>
 
@@ -21,7 +22,7 @@ class Expander {
   // EXPAND(A) of fig. 3.7: every feasible partitioning becomes an arc, both children expanded.
   void full(int node) {
     if (stopped_ || !expanded_.emplace(node, true).second) return;
-    if (r_.graph.node(node).size() < 2) return;
+    if (r_.graph.node(node).size() < 2 || is_unit(node)) return;
     const PartSet parts = r_.graph.node(node);  // copy: add_node may reallocate
     DecomposeResult d = decompose(parts);
     if (stopped_) return;
@@ -39,6 +40,7 @@ class Expander {
   // Returns the node index, or -1 when `parts` has no complete tree (remembered).
   int one(const PartSet& parts) {
     if (parts.size() == 1) return r_.graph.add_node(parts);
+    if (const int u = r_.graph.add_node(parts); is_unit(u)) return u;
     if (const auto it = solved_.find(parts); it != solved_.end()) return it->second;
     if (failed_.count(parts) != 0 || stopped_) return -1;
     DecomposeResult d = decompose(parts);
@@ -58,6 +60,18 @@ class Expander {
   }
 
  private:
+  // Whether `node` is one of the request's units (marking it as such in the graph).
+  bool is_unit(int node) {
+    const PartSet& p = r_.graph.node(node);
+    for (const PartSet& u : request_.units) {
+      if (u == p) {
+        if (r_.graph.arcs_of(node).empty()) r_.graph.mark_unit(node);
+        return true;
+      }
+    }
+    return false;
+  }
+
   DecomposeResult decompose(const PartSet& parts) {
     if (request_.interrupt.triggered()) {
       stop();
@@ -93,6 +107,27 @@ class Expander {
   std::unordered_map<PartSet, int, PartSetHash> solved_;
 };
 
+// The depth-first search of mode `one` leaves behind the subtrees of children whose sibling then
+// failed; the result keeps only the tree hanging from the root (each solved node has exactly
+// one arc). Found by the soundness test: 42 arcs for the 42-part engine instead of 41.
+AndOrGraph only_the_tree(const AndOrGraph& g) {
+  AndOrGraph kept(g.node(0));
+  const std::function<int(int)> copy = [&](int n) {
+    const int k = kept.add_node(g.node(n));
+    if (g.is_leaf(n)) {
+      if (g.node(n).size() > 1) kept.mark_unit(k);
+      return k;
+    }
+    const AndArc& a = g.arc(g.arcs_of(n).front());
+    const int m = copy(a.moving);
+    const int s = copy(a.still);
+    kept.add_arc(k, m, s, a.motion);
+    return k;
+  };
+  copy(0);
+  return kept;
+}
+
 }  // namespace
 
 ExpandResult expand(const ConnectionGraph& graph, Decomposer& decomposer,
@@ -112,6 +147,7 @@ ExpandResult expand(const ConnectionGraph& graph, Decomposer& decomposer,
       r.status = ExpandStatus::no_sequence;
       r.reason = "no feasible disassembly tree: some subassembly cannot be taken apart";
     }
+    if (root == 0) r.graph = only_the_tree(r.graph);
   }
   return r;
 }

@@ -2,6 +2,7 @@
 #include "grasp/plan/planner.h"
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <utility>
 
@@ -9,6 +10,27 @@
 #include "grasp/plan/decomposer.h"
 
 namespace grasp {
+
+std::vector<PartSet> fixed_groups(const Assembly& assembly) {
+  const int n = static_cast<int>(assembly.parts.size());
+  // Union-find over the declared pairs.
+  std::vector<int> parent(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) parent[static_cast<std::size_t>(i)] = i;
+  const std::function<int(int)> root = [&](int i) {
+    while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)];
+    return i;
+  };
+  for (const FixedPair& f : assembly.fixed) parent[static_cast<std::size_t>(root(f.a))] = root(f.b);
+  std::vector<PartSet> groups;
+  for (int r = 0; r < n; ++r) {
+    if (root(r) != r) continue;
+    PartSet g(n);
+    for (int i = 0; i < n; ++i)
+      if (root(i) == r) g.insert(i);
+    if (g.size() > 1) groups.push_back(std::move(g));
+  }
+  return groups;
+}
 
 PlanResult plan(const Assembly& assembly, const ConnectionGraph& graph,
                 const PlanOptions& options) {
@@ -33,6 +55,7 @@ PlanResult plan(const Assembly& assembly, const ConnectionGraph& graph,
   rq.decompose.separability = &separable;
   rq.interrupt = options.interrupt;
   rq.progress = options.progress;
+  rq.units = fixed_groups(assembly);
   ExpandResult e = expand(graph, *decomposer, rq);
 
   PlanResult r;
@@ -91,7 +114,7 @@ std::vector<Operation> first_sequence(const AndOrGraph& graph) {
   // the order the file lists them (the crate's screw1 before screw2). Leaves choose nothing.
   std::vector<int> choice(static_cast<std::size_t>(graph.node_count()), -1);
   for (int i = 0; i < graph.node_count(); ++i) {
-    if (graph.node(i).size() < 2) continue;
+    if (graph.is_leaf(i)) continue;
     int best = -1, best_key = -1;
     for (int a : graph.arcs_of(i)) {
       const AndArc& arc = graph.arc(a);

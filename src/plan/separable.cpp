@@ -149,6 +149,17 @@ Separation GeometricSeparability::test(const PartSet& first, const PartSet& seco
   if (first.empty() || second.empty() || !both.empty())
     throw Error(assembly_->source, "SEPARABLE: the two sides must be non-empty and disjoint");
 
+  // Declared fixed pairs (glued, press-fit, welded) are never separated: App. A.1's "fixed"
+  // relations, honoured before any geometry.
+  for (const FixedPair& f : assembly_->fixed) {
+    if ((first.contains(f.a) && second.contains(f.b)) ||
+        (first.contains(f.b) && second.contains(f.a))) {
+      ++stats_.fixed_pruned;
+      return Separation::no("'" + assembly_->parts[f.a].name + "' and '" +
+                            assembly_->parts[f.b].name + "' are declared " +
+                            (f.kind.empty() ? std::string("fixed") : f.kind));
+    }
+  }
   for (const auto& [c1, c2] : constrained_) {
     if ((c1.is_subset_of(first) && c2.is_subset_of(second)) ||
         (c1.is_subset_of(second) && c2.is_subset_of(first))) {

@@ -180,6 +180,7 @@ ordered_json plan_json(const Assembly& assembly, const PlanResult& r,
                 {"sweep_cache_hits", s.sweeps.hits},
                 {"path_queries", s.separable.path_queries},
                 {"constrained_pruned", s.separable.constrained_pruned},
+                {"fixed_pruned", s.separable.fixed_pruned},
                 {"seconds_freedom", number(s.separable.freedom_seconds, 1.0)},
                 {"seconds_sweep", number(s.separable.sweep_seconds, 1.0)},
                 {"seconds_path", number(s.separable.path_seconds, 1.0)}};

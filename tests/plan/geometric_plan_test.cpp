@@ -292,6 +292,40 @@ TEST(GeometricPlan, AnswersFileChangesTheGraphAsDeclared) {
   EXPECT_EQ(plain.stats.separable.path_queries, 0);
 }
 
+// A declared fixed pair (App. A.1) never comes apart: with the cargo glued into the crate's
+// box, {box, cargo} is a unit (a leaf), no arc separates the two, and the graph is the crate's
+// of the hand derivation without {box, cargo}'s arc and without the leaves {box} and {cargo}:
+// 8 nodes, 5 arcs, still 2 trees (the screw orders).
+TEST(GeometricPlan, FixedPairsAreNeverSeparated) {
+  Assembly a = load("crate.grasp.json");
+  a.fixed.push_back({a.find_part("box"), a.find_part("cargo"), "glued"});
+  const ConnectionGraph g = complete_assembly(a);
+  const PlanResult r = plan(a, g, {});
+  for (int i = 0; i < r.graph.arc_count(); ++i) {
+    const PartSet& m = r.graph.node(r.graph.arc(i).moving);
+    EXPECT_EQ(m.contains(0), m.contains(1)) << "arc " << i << " splits box and cargo";
+  }
+  EXPECT_EQ(r.graph.node_count(), 8);
+  EXPECT_EQ(r.graph.arc_count(), 5);
+  EXPECT_EQ(r.graph.tree_count_string(), "2");
+  ASSERT_EQ(r.sequence.size(), 3U);
+  EXPECT_EQ(names_of(a, r.sequence.back().still), "box,cargo");  // the unit is the base
+  EXPECT_GT(r.stats.separable.fixed_pruned, 0);
+}
+
+// --graph one keeps exactly one tree: parts − 1 arcs (the depth-first search's abandoned
+// subtrees are dropped).
+TEST(GeometricPlan, GraphOneKeepsOnlyTheTree) {
+  const Assembly a = load("crate.grasp.json");
+  const ConnectionGraph g = complete_assembly(a);
+  PlanOptions o;
+  o.graph = GraphMode::one;
+  const PlanResult r = plan(a, g, o);
+  EXPECT_EQ(r.graph.arc_count(), 4);
+  EXPECT_EQ(r.graph.node_count(), 9);
+  EXPECT_EQ(r.graph.tree_count_string(), "1");
+}
+
 // The side holding the node's largest part stays put and the other side is reported moving,
 // whichever order the partitioning lists them in.
 TEST(Separable, TheBaseStaysPut) {

@@ -43,6 +43,13 @@ class AndOrGraph {
   // up the parent exactly. Returns the arc's index.
   int add_arc(int parent, int moving, int still, Motion motion);
 
+  // A unit: parts that are never separated (a declared fixed group, App. A.1), taken apart by
+  // no operation and counted as a leaf like a single part.
+  void mark_unit(int node);
+  [[nodiscard]] bool is_leaf(int node) const {
+    return nodes_.at(node).size() == 1 || unit_.at(node);
+  }
+
   [[nodiscard]] int node_count() const { return static_cast<int>(nodes_.size()); }
   [[nodiscard]] int arc_count() const { return static_cast<int>(arcs_.size()); }
   [[nodiscard]] const PartSet& node(int i) const { return nodes_.at(i); }
@@ -51,8 +58,8 @@ class AndOrGraph {
   [[nodiscard]] const std::vector<int>& arcs_of(int i) const { return out_.at(i); }
 
   // Exact number of complete AND-trees rooted at node `root` (default node 0):
-  // trees(leaf) = 1 for a single part, trees(n) = Σ over n's arcs of trees(moving)·trees(still)
-  // (0 for a non-leaf without arcs). Costs O(nodes + arcs) big-number operations.
+  // trees(leaf) = 1 for a single part or a unit, trees(n) = Σ over n's arcs of
+  // trees(moving)·trees(still) (0 for a non-leaf without arcs). Costs O(nodes + arcs) big-number operations.
   [[nodiscard]] mpz_class tree_count(int root = 0) const;
   [[nodiscard]] std::string tree_count_string(int root = 0) const;
   // tree_count(i) of every node i, in one pass.
@@ -62,6 +69,7 @@ class AndOrGraph {
   std::vector<PartSet> nodes_;
   std::vector<AndArc> arcs_;
   std::vector<std::vector<int>> out_;
+  std::vector<bool> unit_;
   std::unordered_map<PartSet, int, PartSetHash> index_;
 };
 

@@ -40,6 +40,9 @@ struct ExpandRequest {
   Interrupt interrupt;
   // Called after each node is expanded. Optional.
   std::function<void(const ExpandProgress&)> progress;
+  // Part sets that are never taken apart (declared fixed groups): such a node is a leaf of the
+  // graph (AndOrGraph::mark_unit) and is not decomposed.
+  std::vector<PartSet> units;
 };
 
 enum class ExpandStatus {

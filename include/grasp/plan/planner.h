@@ -46,9 +46,10 @@ struct PlanStats {
   ExpandStats expand;
   SeparableStats separable;
   SweepCacheStats sweeps;
-  // The thesis' "geometric calls": SEPARABLE calls that reached geometry (not pruned).
+  // The thesis' "geometric calls": SEPARABLE calls that reached geometry (not pruned by a
+  // Constrained answer or a fixed pair).
   [[nodiscard]] std::int64_t geometric_calls() const {
-    return separable.calls - separable.constrained_pruned;
+    return separable.calls - separable.constrained_pruned - separable.fixed_pruned;
   }
 };
 
@@ -61,10 +62,16 @@ struct PlanResult {
   PlanStats stats;
 };
 
+// Fixed pairs (glued, press-fit: Assembly::fixed) are honoured: a split separating one is never
+// feasible, and each group of parts fixed together is a leaf of the graph (a unit made before
+// assembly), so sequences start from it.
 // Throws grasp::Error for an unknown method, a graph of another assembly, or a decomposer that
 // cannot honour `connected = false`.
 [[nodiscard]] PlanResult plan(const Assembly& assembly, const ConnectionGraph& graph,
                               const PlanOptions& options);
+
+// The groups of two or more parts joined by the declared fixed pairs (connected components).
+[[nodiscard]] std::vector<PartSet> fixed_groups(const Assembly& assembly);
 
 // One disassembly sequence of the AND/OR graph: at every node, among the arcs whose children
 // both have a complete AND-tree, the one whose moving side holds the highest part index (first

@@ -8,6 +8,7 @@
 //      6-D cone that are not rotations about a symmetry axis (§3.3.2).
 //   3. VALID-MOTION for each, in that order, through the sweep cache (§3.4.2); the first free
 //      motion separates. A rotation must also find its exit (Sweeper::rotation_exit).
+//   0. A partitioning that splits a declared fixed pair (glued, press-fit) is not separable.
 //   4. Otherwise PATH-PLAN (§3.5). A Constrained answer (S1', S2') is remembered: every later
 //      partitioning whose sides contain S1' and S2' is rejected without asking again.
 //
@@ -67,6 +68,7 @@ struct SeparableStats {
   std::int64_t motions_swept = 0;       // VALID-MOTION calls (a side along one motion)
   std::int64_t path_queries = 0;        // PATH-PLAN calls
   std::int64_t constrained_pruned = 0;  // rejected by an earlier Constrained answer
+  std::int64_t fixed_pruned = 0;        // rejected because they split a declared fixed pair
   std::int64_t exact_cones = 0;         // cddlib conversions run (the rest: ConeCache hits)
   std::int64_t exact_cone_hits = 0;
   double freedom_seconds = 0.0, sweep_seconds = 0.0, path_seconds = 0.0;
