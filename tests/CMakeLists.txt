@@ -11,6 +11,7 @@ add_library(grasp_test_support STATIC
   support/solids.cpp
   support/voxels.cpp
   support/products.cpp
+  support/motion_check.cpp
 )
 target_include_directories(grasp_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(grasp_test_support PUBLIC grasp::core GTest::gtest)

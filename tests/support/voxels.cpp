@@ -220,4 +220,33 @@ std::vector<int> boundary_square_counts(const VoxelAssembly& voxels) {
   return counts;
 }
 
+// ---- The six-axis translation oracle ----
+
+int axis_free_directions(const VoxelAssembly& voxels, std::uint64_t moving_parts,
+                         std::uint64_t still_parts) {
+  auto in = [](std::uint64_t mask, int part) {
+    return part >= 0 && part < 64 && ((mask >> part) & 1U) != 0;
+  };
+  int free = (1 << 6) - 1;
+  const int cells = static_cast<int>(voxels.owner.size());
+  for (int c = 0; c < cells && free != 0; ++c) {
+    if (!in(moving_parts, voxels.owner[c])) continue;
+    const std::array<int, 3> xyz = voxels.cell(c);
+    for (int k = 0; k < 3; ++k) {
+      for (int sign : {1, -1}) {
+        const int bit = 1 << (2 * k + (sign > 0 ? 0 : 1));
+        if ((free & bit) == 0) continue;
+        std::array<int, 3> q = xyz;
+        for (q[k] += sign; voxels.inside(q[0], q[1], q[2]); q[k] += sign) {
+          if (in(still_parts, voxels.at(q[0], q[1], q[2]))) {
+            free &= ~bit;
+            break;
+          }
+        }
+      }
+    }
+  }
+  return free;
+}
+
 }  // namespace grasp::test

@@ -97,4 +97,16 @@ struct SharedPlane {
 // Number of boundary unit squares of each part (the faces to_obj writes, two triangles each).
 [[nodiscard]] std::vector<int> boundary_square_counts(const VoxelAssembly& voxels);
 
+// ---- The six-axis translation oracle (from the grid alone; for the Sequencer's completeness
+// test, thesis ch. 3) ----
+
+// Which of the six axis directions let the cells of the parts in `moving_parts` (bit p = part p;
+// at most 64 parts) translate to infinity without ever overlapping the interior of a cell of a
+// part in `still_parts`: bit 2k is +e_k, bit 2k + 1 is −e_k (k = 0, 1, 2 for x, y, z). Unit cells
+// translating along an axis sweep their own row of the grid and meet a cell of another row only
+// on its boundary, so a moving cell at (x, y, z) is blocked along +x exactly when a still cell
+// lies at (x', y, z) with x' > x (and likewise for the other five). Cost O(cells · extent).
+[[nodiscard]] int axis_free_directions(const VoxelAssembly& voxels, std::uint64_t moving_parts,
+                                       std::uint64_t still_parts);
+
 }  // namespace grasp::test
