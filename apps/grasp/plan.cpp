@@ -187,7 +187,8 @@ int run_plan(const PlanArgs& args, const Console& console) {
     options.progress = [&progress](const ExpandProgress& p) {
       progress.status("plan", std::to_string(p.nodes_expanded) + " nodes expanded, " +
                                   std::to_string(p.nodes) + " nodes, " + std::to_string(p.arcs) +
-                                  " arcs");
+                                  " arcs, " + std::to_string(p.candidates) +
+                                  " candidates tested");
     };
     auto previous = std::signal(SIGINT, on_interrupt);
     result = plan(assembly, graph, options);

@@ -17,6 +17,9 @@ bool test_candidate(const Partitioning& p, const DecomposeRequest& request, Deco
     return false;
   }
   ++r.stats.candidates;
+  if (request.progress && request.progress_every > 0 &&
+      r.stats.candidates % request.progress_every == 0)
+    request.progress(r.stats.candidates);
   Separation s = request.separability->test(p.first, p.second);
   if (s.separable) {
     const bool first_moves = s.moving == MovingSide::first;
@@ -36,8 +39,8 @@ DecomposeResult GenerateTestDecomposer::decompose(const ConnectionGraph& graph, 
     throw Error("generate-test decomposer: the node is empty or not a set of the graph's parts");
   DecomposeResult r;
   if (request.connected) {
-    for (const Partitioning& p : conn_partitionings(graph, node))
-      if (!test_candidate(p, request, r)) break;
+    for_each_conn_partitioning(graph, node,
+                               [&](const Partitioning& p) { return test_candidate(p, request, r); });
   } else {
     const std::uint64_t count = partitioning_count(node.size());
     if (count > kManyPartitionings)

@@ -17,6 +17,12 @@ class Expander {
       : graph_(graph), decomposer_(decomposer), request_(request), r_(result) {
     rq_ = request.decompose;
     rq_.interrupt = request.interrupt;
+    if (request.progress) {
+      rq_.progress = [this](std::uint64_t in_node) {
+        request_.progress({r_.stats.nodes_expanded, r_.graph.node_count(), r_.graph.arc_count(),
+                           r_.stats.candidates + in_node});
+      };
+    }
   }
 
   // EXPAND(A) of fig. 3.7: every feasible partitioning becomes an arc, both children expanded.
@@ -84,7 +90,8 @@ class Expander {
     for (std::string& w : d.warnings) r_.warnings.push_back(std::move(w));
     if (d.interrupted) stop();
     if (request_.progress)
-      request_.progress({r_.stats.nodes_expanded, r_.graph.node_count(), r_.graph.arc_count()});
+      request_.progress({r_.stats.nodes_expanded, r_.graph.node_count(), r_.graph.arc_count(),
+                         r_.stats.candidates});
     return d;
   }
   void stop() {

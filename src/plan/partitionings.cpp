@@ -71,13 +71,19 @@ struct LocalGraph {
   }
 };
 
-// CONN-SUPERSETS(S1, S2) of fig. 3.9: pushes every connected partitioning (S1', A∖S1') with
-// S1' ⊇ S1 and A∖S1' ⊇ S2. Requires S1 connected, S1 and S2 disjoint and non-empty.
+// CONN-SUPERSETS(S1, S2) of fig. 3.9: visits every connected partitioning (S1', A∖S1') with
+// S1' ⊇ S1 and A∖S1' ⊇ S2, as soon as it is found (nothing is stored: the recursion holds
+// O(n) sets per level), until the visitor returns false. Requires S1 connected, S1 and S2
+// disjoint and non-empty.
 class ConnSupersets {
  public:
-  ConnSupersets(const LocalGraph& g, std::vector<PartSet>& out) : g_(g), out_(out) {}
+  ConnSupersets(const LocalGraph& g, const std::function<bool(const PartSet&)>& visit)
+      : g_(g), visit_(visit) {}
+
+  [[nodiscard]] bool stopped() const { return stopped_; }
 
   void run(PartSet s1, PartSet s2) {
+    if (stopped_) return;
     const std::vector<PartSet> cc = g_.components(s1);
     if (cc.size() > 1) {
       // Only supersets that take in all components but one keep the complement connected;
@@ -89,10 +95,14 @@ class ConnSupersets {
       for (std::size_t j = 0; j < cc.size(); ++j)
         if (static_cast<int>(j) != keep) s1 |= cc[j];
     }
-    out_.push_back(s1);
+    if (!visit_(s1)) {
+      stopped_ = true;
+      return;
+    }
     // Each neighbour of S1 outside S2 is a pivot: first the partitionings with it in S1',
     // then (by adding it to S2) those with it in S2'.
     for (int p : neighbours(s1)) {
+      if (stopped_) return;
       if (s2.contains(p)) continue;
       PartSet bigger = s1;
       bigger.insert(p);
@@ -116,45 +126,52 @@ class ConnSupersets {
   }
 
   const LocalGraph& g_;
-  std::vector<PartSet>& out_;
+  const std::function<bool(const PartSet&)>& visit_;
+  bool stopped_ = false;
 };
 
 }  // namespace
 
-std::vector<Partitioning> conn_partitionings(const ConnectionGraph& graph, const PartSet& node) {
+void for_each_conn_partitioning(const ConnectionGraph& graph, const PartSet& node,
+                                const std::function<bool(const Partitioning&)>& visit) {
   check_node(graph, node, "conn_partitionings");
   const LocalGraph g(graph, node);
   const int k = g.size();
-  std::vector<Partitioning> result;
-  if (k < 2) return result;
+  if (k < 2) return;
   const PartSet all = PartSet::all(k);
   const std::vector<PartSet> cc = g.components(PartSet(k));
   if (cc.size() == 2) {
     // The thesis assumes C(A) connected; a node in two pieces splits only between them.
     const bool zero_first = cc[0].contains(0);
-    result.push_back({g.to_global(zero_first ? cc[1] : cc[0], node.universe()),
-                      g.to_global(zero_first ? cc[0] : cc[1], node.universe())});
-    return result;
+    (void)visit({g.to_global(zero_first ? cc[1] : cc[0], node.universe()),
+                 g.to_global(zero_first ? cc[0] : cc[1], node.universe())});
+    return;
   }
-  if (cc.size() > 2) return result;  // one side would be disconnected in every split
+  if (cc.size() > 2) return;  // one side would be disconnected in every split
 
-  std::vector<PartSet> firsts;
-  ConnSupersets supersets(g, firsts);
+  const std::function<bool(const PartSet&)> emit = [&](const PartSet& f) {
+    PartSet second = all;
+    second -= f;
+    return visit({g.to_global(f, node.universe()), g.to_global(second, node.universe())});
+  };
+  ConnSupersets supersets(g, emit);
   // P0 = the lowest part stays in the second set; each other part in turn is the pivot.
   PartSet s(k);
   s.insert(0);
-  for (int i = 1; i < k; ++i) {
+  for (int i = 1; i < k && !supersets.stopped(); ++i) {
     PartSet s1(k);
     s1.insert(i);
     supersets.run(s1, s);
     s.insert(i);
   }
-  result.reserve(firsts.size());
-  for (const PartSet& f : firsts) {
-    PartSet second = all;
-    second -= f;
-    result.push_back({g.to_global(f, node.universe()), g.to_global(second, node.universe())});
-  }
+}
+
+std::vector<Partitioning> conn_partitionings(const ConnectionGraph& graph, const PartSet& node) {
+  std::vector<Partitioning> result;
+  for_each_conn_partitioning(graph, node, [&](const Partitioning& p) {
+    result.push_back(p);
+    return true;
+  });
   return result;
 }
 

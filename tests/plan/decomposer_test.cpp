@@ -28,6 +28,24 @@ TEST(GenerateTest, ExaminesEachCandidateOnce) {
   EXPECT_EQ(calls, 13);
 }
 
+// Progress within one node: every `progress_every` candidates, with the count so far.
+TEST(GenerateTest, ReportsProgressWithinANode) {
+  // A 100-cycle: 4950 connected partitionings.
+  std::vector<std::pair<int, int>> e;
+  for (int i = 0; i < 100; ++i) e.emplace_back(i, (i + 1) % 100);
+  const ConnectionGraph g = graph_of(100, e);
+  FunctionSeparability sep(
+      [](const PartSet&, const PartSet&) { return Separation::no("blocked"); });
+  GenerateTestDecomposer d;
+  DecomposeRequest rq;
+  rq.separability = &sep;
+  rq.progress_every = 1000;
+  std::vector<std::uint64_t> reports;
+  rq.progress = [&](std::uint64_t n) { reports.push_back(n); };
+  EXPECT_EQ(d.decompose(g, PartSet::all(100), rq).stats.candidates, 4950u);
+  EXPECT_EQ(reports, (std::vector<std::uint64_t>{1000, 2000, 3000, 4000}));
+}
+
 TEST(GenerateTest, WarnsAboveTwoToTheTwentyCandidates) {
   // 22 parts: 2^21 − 1 candidates. Stop after the first via the cancel token so the test is fast.
   const ConnectionGraph g = chain(22);

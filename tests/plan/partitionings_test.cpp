@@ -100,6 +100,29 @@ TEST(ConnPartitionings, OutputPolynomialOnALongCycle) {
   EXPECT_EQ(distinct.size(), 4950u);
 }
 
+// The streaming form gives the same partitionings in the same order, and stops when asked.
+TEST(ConnPartitionings, StreamingMatchesAndStops) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    const ConnectionGraph g = plan_test::random_graph(9, 0.4, rng);
+    const auto stored = conn_partitionings(g, PartSet::all(9));
+    std::vector<Partitioning> streamed;
+    for_each_conn_partitioning(g, PartSet::all(9), [&](const Partitioning& p) {
+      streamed.push_back(p);
+      return true;
+    });
+    ASSERT_EQ(streamed.size(), stored.size()) << trial;
+    for (std::size_t i = 0; i < stored.size(); ++i) {
+      EXPECT_EQ(streamed[i].first, stored[i].first);
+      EXPECT_EQ(streamed[i].second, stored[i].second);
+    }
+    if (stored.size() < 3) continue;
+    std::size_t seen = 0;
+    for_each_conn_partitioning(g, PartSet::all(9), [&](const Partitioning&) { return ++seen < 3; });
+    EXPECT_EQ(seen, 3u) << trial;
+  }
+}
+
 TEST(AllPartitionings, CountsAndCoversEverySplit) {
   EXPECT_EQ(partitioning_count(1), 0u);
   EXPECT_EQ(partitioning_count(2), 1u);

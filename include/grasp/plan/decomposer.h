@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -34,6 +35,10 @@ struct DecomposeRequest {
   SeparabilityTest* separability = nullptr;
   // Checked between candidates; when triggered the result is marked interrupted.
   Interrupt interrupt;
+  // Called every `progress_every` candidates with the number examined so far in this node
+  // (a node of a fastener-rich product can have hundreds of thousands). Optional.
+  std::function<void(std::uint64_t)> progress;
+  std::uint64_t progress_every = 4096;
 };
 
 struct FeasiblePartition {

@@ -29,6 +29,7 @@ struct ExpandProgress {
   int nodes_expanded = 0;
   int nodes = 0;  // nodes in the graph so far
   int arcs = 0;
+  std::uint64_t candidates = 0;  // partitionings examined so far, over all nodes
 };
 
 struct ExpandRequest {
@@ -38,7 +39,8 @@ struct ExpandRequest {
   DecomposeRequest decompose;
   // Checked before each DECOMPOSE and passed into it.
   Interrupt interrupt;
-  // Called after each node is expanded. Optional.
+  // Called after each node is expanded, and every few thousand candidates within a node.
+  // Optional.
   std::function<void(const ExpandProgress&)> progress;
   // Part sets that are never taken apart (declared fixed groups): such a node is a leaf of the
   // graph (AndOrGraph::mark_unit) and is not decomposed.

@@ -26,6 +26,11 @@ struct Partitioning {
 // Throws grasp::Error when `node` is empty or of another universe.
 [[nodiscard]] std::vector<Partitioning> conn_partitionings(const ConnectionGraph& graph,
                                                            const PartSet& node);
+// The same partitionings in the same order, each passed to `visit` as it is found (until it
+// returns false) instead of stored: memory O(n) per recursion level rather than O(s) — the
+// friction tester's first node has 177 972 of them, a looser design millions.
+void for_each_conn_partitioning(const ConnectionGraph& graph, const PartSet& node,
+                                const std::function<bool(const Partitioning&)>& visit);
 
 // Number of unordered partitionings of n parts into two non-empty sets, 2^(n-1) − 1, saturated
 // at UINT64_MAX.
