@@ -28,9 +28,17 @@ std::vector<Vec3> useful_directions(const TranslationCone& cone, const std::vect
   // An edge direction counts as in the cone when it satisfies every merged normal to within the
   // angular tolerance (it slides along the contact planes it lies in).
   const double eps = std::sin(options.angular_tolerance);
-  for (const Vec3& e : edges) {
-    for (const Vec3& d : {Vec3(e), Vec3(-e)}) {
-      if (d.norm() > 1e-12 && cone.contains(d, eps)) add(d);
+  // Edges parallel to a coordinate axis first: a part sliding off a round contact (a 36-gon of
+  // hull edges) then leaves along the axis an engineer would name, not 5° off it.
+  const auto axis_parallel = [&](const Vec3& e) {
+    return e.cwiseAbs().maxCoeff() >= cos_tol * e.norm();
+  };
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const Vec3& e : edges) {
+      if (axis_parallel(e) != (pass == 0)) continue;
+      for (const Vec3& d : {Vec3(e), Vec3(-e)}) {
+        if (d.norm() > 1e-12 && cone.contains(d, eps)) add(d);
+      }
     }
   }
   for (const Vec3& l : cone.lineality) {

@@ -66,6 +66,18 @@ TEST(UsefulDirections, CrateCargoGivesUpLeftAndBetween) {
   expect_unit_distinct_in_cone(ds, t);
 }
 
+// A disc resting on a plate (a half-space) whose contact hull is a tilted polygon plus one edge
+// along x: after the normal, the axis-parallel edge directions come before the tilted ones.
+TEST(UsefulDirections, AxisParallelEdgesFirst) {
+  const TranslationCone half = translational_freedom({Vec3::UnitZ()});
+  const std::vector<Vec3> edges = {Vec3(1, 0.087, 0), Vec3(0.5, 0.866, 0), Vec3(1, 0, 0)};
+  const std::vector<Vec3> ds = useful_directions(half, edges);
+  ASSERT_GE(ds.size(), 3U);
+  EXPECT_TRUE(ds[0].isApprox(Vec3::UnitZ()));
+  EXPECT_TRUE(ds[1].isApprox(Vec3::UnitX()));
+  EXPECT_TRUE(ds[2].isApprox(-Vec3::UnitX()));
+}
+
 TEST(UsefulDirections, LineGivesBothWaysAndFullGivesTheAxes) {
   TranslationCone line = translational_freedom({Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(),
                                                 -Vec3::UnitY()});

@@ -11,7 +11,8 @@
 //      more (our addition: it breaks every contact at once);
 //   3. the directions of the hull edges of the planar contacts between S and A∖S, both ways,
 //      that lie in the cone (for a half-space the "perpendicular directions in the bounding
-//      plane"; for axis-aligned boxes these are the ±x, ±y, ±z inside the cone);
+//      plane"; for axis-aligned boxes these are the ±x, ±y, ±z inside the cone), those parallel
+//      to a coordinate axis first;
 //   4. the lineality basis both ways (a line's two directions; a plane's in-plane axes);
 //   5. for the full cone, ±x, ±y, ±z.
 // Cost: linear in the contacts' hull vertices times the number of candidates.
