@@ -258,8 +258,8 @@ TEST(Soundness, EveryArcOfEveryBundledExample) {
   // unit test are named in kTooSlow, with the time, so that none is skipped silently.
   constexpr int kFullGraphParts = 8;
   const std::map<std::string, std::string> kTooSlow = {
-      {"transmission-21.grasp.json", "GraphMode::one planning takes 26 s in Release"},
-      {"friction-tester.grasp.json", "loading, planning and checking take 9.5 s in Release"}};
+      {"transmission-21.grasp.json", "GraphMode::one takes 5 s in Release (32 082 candidates)"},
+      {"friction-tester.grasp.json", "GraphMode::one takes 8 s in Release (542 826 candidates)"}};
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(GRASP_DATA_DIR "/assemblies")) {
     const std::string name = e.path().filename().string();
