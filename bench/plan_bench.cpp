@@ -69,9 +69,21 @@ void crate_full(benchmark::State& state) {
   run(state, a, grasp::GraphMode::full, &e);
 }
 
-BENCHMARK(board_full)->Name("plan_full/board12")->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(board_one)->Name("plan_one/board12")->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(crate_full)->Name("plan_full/crate")->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(board_full)
+    ->Name("plan_full/board12")
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(board_one)
+    ->Name("plan_one/board12")
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(crate_full)
+    ->Name("plan_full/crate")
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace
 

@@ -2,8 +2,8 @@
 // words, JSON (DESIGN.md "plan --json") and a DOT picture. Interfering parts are refused by name
 // unless --allow-interference: every blocking relation built on them would be suspect.
 #include <atomic>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -45,15 +45,17 @@ struct Output {
 Output open_output(const std::optional<std::string>& name, bool allow_stdout, const char* what) {
   Output o;
   if (!name) return o;
-  if (name->empty()) throw UsageError(std::string("--") + what + " needs a file name" +
-                                      (allow_stdout ? " or '-'" : ""));
+  if (name->empty())
+    throw UsageError(std::string("--") + what + " needs a file name" +
+                     (allow_stdout ? " or '-'" : ""));
   o.name = *name;
   if (allow_stdout && *name == "-") {
     o.to_stdout = true;
     return o;
   }
   o.file.open(*name, std::ios::binary | std::ios::trunc);
-  if (!o.file) throw Error(*name, std::string("cannot open the ") + what + " output file for writing");
+  if (!o.file)
+    throw Error(*name, std::string("cannot open the ") + what + " output file for writing");
   return o;
 }
 
@@ -158,9 +160,9 @@ int run_plan(const PlanArgs& args, const Console& console) {
               "' interpenetrate by about " + short_number(i.depth);
     }
     if (!args.allow_interference) {
-      throw Error(assembly.source, list + " (more than the tolerance " +
-                                       short_number(graph.tolerance) +
-                                       "); fix the model, or plan anyway with --allow-interference");
+      throw Error(assembly.source,
+                  list + " (more than the tolerance " + short_number(graph.tolerance) +
+                      "); fix the model, or plan anyway with --allow-interference");
     }
     console.warning(list + "; planning anyway (--allow-interference)");
   }
@@ -187,8 +189,7 @@ int run_plan(const PlanArgs& args, const Console& console) {
     options.progress = [&progress](const ExpandProgress& p) {
       progress.status("plan", std::to_string(p.nodes_expanded) + " nodes expanded, " +
                                   std::to_string(p.nodes) + " nodes, " + std::to_string(p.arcs) +
-                                  " arcs, " + std::to_string(p.candidates) +
-                                  " candidates tested");
+                                  " arcs, " + std::to_string(p.candidates) + " candidates tested");
     };
     auto previous = std::signal(SIGINT, on_interrupt);
     result = plan(assembly, graph, options);

@@ -179,16 +179,26 @@ TwistCone restricted_cone(const std::vector<PointPlaneConstraint>& constraints,
 std::string_view to_string(TranslationCone::Kind kind) {
   using K = TranslationCone::Kind;
   switch (kind) {
-    case K::point: return "point";
-    case K::ray: return "ray";
-    case K::sector: return "sector";
-    case K::pointed: return "pointed";
-    case K::line: return "line";
-    case K::half_plane: return "half-plane";
-    case K::wedge: return "wedge";
-    case K::plane: return "plane";
-    case K::half_space: return "half-space";
-    case K::full: return "full";
+    case K::point:
+      return "point";
+    case K::ray:
+      return "ray";
+    case K::sector:
+      return "sector";
+    case K::pointed:
+      return "pointed";
+    case K::line:
+      return "line";
+    case K::half_plane:
+      return "half-plane";
+    case K::wedge:
+      return "wedge";
+    case K::plane:
+      return "plane";
+    case K::half_space:
+      return "half-space";
+    case K::full:
+      return "full";
   }
   return "?";
 }
@@ -262,8 +272,8 @@ TranslationCone translational_freedom(const std::vector<Vec3>& normals,
   return out;
 }
 
-TranslationCone translational_freedom(const ConnectionGraph& g, const PartSet& s,
-                                      const PartSet& t, const FreedomOptions& options) {
+TranslationCone translational_freedom(const ConnectionGraph& g, const PartSet& s, const PartSet& t,
+                                      const FreedomOptions& options) {
   std::vector<Vec3> normals;
   for (const PointPlaneConstraint& c : boundary_constraints(g, s, t)) normals.push_back(c.normal);
   return translational_freedom(normals, options);
@@ -387,8 +397,8 @@ std::vector<PartSymmetry> motion_symmetries(const Assembly& assembly, const Conn
   std::vector<PartSymmetry> parts(assembly.parts.size());
   for (int i = 0; i < s.universe(); ++i) {
     if (s.contains(i) || t.contains(i))
-      parts[static_cast<std::size_t>(i)] = part_symmetry(assembly.parts[static_cast<std::size_t>(i)],
-                                                         g.tolerance, options.angular_tolerance);
+      parts[static_cast<std::size_t>(i)] = part_symmetry(
+          assembly.parts[static_cast<std::size_t>(i)], g.tolerance, options.angular_tolerance);
   }
   return motion_symmetries(parts, g, s, t, options);
 }
@@ -407,8 +417,8 @@ std::vector<PartSymmetry> motion_symmetries(const std::vector<PartSymmetry>& par
     if (t.contains(i)) out.push_back(sym);
   }
   std::vector<PartSymmetry> result;
-  for (const PartSymmetry& sym : {common_symmetry(in, g.tolerance, cos_tol),
-                                  common_symmetry(out, g.tolerance, cos_tol)}) {
+  for (const PartSymmetry& sym :
+       {common_symmetry(in, g.tolerance, cos_tol), common_symmetry(out, g.tolerance, cos_tol)}) {
     if (sym.kind != PartSymmetry::Kind::none) result.push_back(sym);
   }
   // The contact C: cylindrical contacts all the way round about one axis, and nothing else.

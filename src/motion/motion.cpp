@@ -12,11 +12,16 @@ namespace grasp {
 
 std::string_view to_string(MotionType t) {
   switch (t) {
-    case MotionType::translation: return "translation";
-    case MotionType::twist: return "twist";
-    case MotionType::rotation: return "rotation";
-    case MotionType::path: return "path";
-    case MotionType::unspecified: return "unspecified";
+    case MotionType::translation:
+      return "translation";
+    case MotionType::twist:
+      return "twist";
+    case MotionType::rotation:
+      return "rotation";
+    case MotionType::path:
+      return "path";
+    case MotionType::unspecified:
+      return "unspecified";
   }
   return "unspecified";
 }
@@ -25,7 +30,8 @@ namespace {
 
 Vec3 unit(const Vec3& v, const char* what) {
   const double n = v.norm();
-  if (!(n > 0.0) || !std::isfinite(n)) throw Error(std::string("motion: zero or non-finite ") + what);
+  if (!(n > 0.0) || !std::isfinite(n))
+    throw Error(std::string("motion: zero or non-finite ") + what);
   return v / n;
 }
 
@@ -37,8 +43,8 @@ auto key(const PathPose& p) {
 }
 
 auto key(const Motion& m) {
-  return std::make_tuple(static_cast<int>(m.type), key(m.direction), key(m.axis_point),
-                         key(m.axis), m.pitch, m.angle, key(m.exit), m.poses.size());
+  return std::make_tuple(static_cast<int>(m.type), key(m.direction), key(m.axis_point), key(m.axis),
+                         m.pitch, m.angle, key(m.exit), m.poses.size());
 }
 
 }  // namespace
@@ -96,13 +102,15 @@ Motion Motion::from_twist(const Twist& t, double pitch_eps, double angular_eps) 
 
 Motion Motion::reversed() const {
   switch (type) {
-    case MotionType::translation: return translation(-direction);
+    case MotionType::translation:
+      return translation(-direction);
     case MotionType::twist: {
       Motion m = *this;
       m.axis = -axis;
       return m;
     }
-    default: break;
+    default:
+      break;
   }
   throw Error(std::string("motion: a ") + std::string(to_string(type)) + " cannot be reversed");
 }

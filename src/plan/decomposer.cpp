@@ -39,15 +39,16 @@ DecomposeResult GenerateTestDecomposer::decompose(const ConnectionGraph& graph, 
     throw Error("generate-test decomposer: the node is empty or not a set of the graph's parts");
   DecomposeResult r;
   if (request.connected) {
-    for_each_conn_partitioning(graph, node,
-                               [&](const Partitioning& p) { return test_candidate(p, request, r); });
+    for_each_conn_partitioning(
+        graph, node, [&](const Partitioning& p) { return test_candidate(p, request, r); });
   } else {
     const std::uint64_t count = partitioning_count(node.size());
     if (count > kManyPartitionings)
       r.warnings.push_back("testing all " + std::to_string(count) + " partitionings of " +
                            std::to_string(node.size()) +
                            " parts (more than 2^20); consider connected partitionings only");
-    for_each_partitioning(node, [&](const Partitioning& p) { return test_candidate(p, request, r); });
+    for_each_partitioning(node,
+                          [&](const Partitioning& p) { return test_candidate(p, request, r); });
   }
   return r;
 }

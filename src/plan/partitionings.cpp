@@ -19,8 +19,8 @@ void check_node(const ConnectionGraph& graph, const PartSet& node, const char* w
 
 // The connection graph restricted to a node, on local indices 0..k-1 (increasing part index).
 struct LocalGraph {
-  std::vector<int> parts;               // local -> global
-  std::vector<std::vector<int>> adj;    // sorted neighbour lists
+  std::vector<int> parts;             // local -> global
+  std::vector<std::vector<int>> adj;  // sorted neighbour lists
 
   LocalGraph(const ConnectionGraph& graph, const PartSet& node) : parts(node.members()) {
     std::vector<int> local(graph.part_count, -1);

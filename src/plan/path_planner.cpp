@@ -2,10 +2,9 @@
 
 #include <fstream>
 #include <istream>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "grasp/model/error.h"
 
@@ -13,11 +12,16 @@ namespace grasp {
 
 std::string_view to_string(PathAnswer a) {
   switch (a) {
-    case PathAnswer::movable: return "movable";
-    case PathAnswer::path: return "path";
-    case PathAnswer::not_movable: return "not movable";
-    case PathAnswer::constrained: return "constrained";
-    case PathAnswer::not_known: return "not known";
+    case PathAnswer::movable:
+      return "movable";
+    case PathAnswer::path:
+      return "path";
+    case PathAnswer::not_movable:
+      return "not movable";
+    case PathAnswer::constrained:
+      return "constrained";
+    case PathAnswer::not_known:
+      return "not known";
   }
   return "not known";
 }
@@ -64,9 +68,12 @@ std::vector<int> entry_lines(std::string_view text) {
   for (char c : text) {
     if (c == '\n') ++line;
     if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
       continue;
     }
     if (depth == 1 && want && c != ' ' && c != '\t' && c != '\n' && c != '\r' && c != ',' &&
@@ -74,10 +81,14 @@ std::vector<int> entry_lines(std::string_view text) {
       lines.push_back(line);
       want = false;
     }
-    if (c == '"') in_string = true;
-    else if (c == '[' || c == '{') ++depth;
-    else if (c == ']' || c == '}') --depth;
-    else if (c == ',' && depth == 1) want = true;
+    if (c == '"')
+      in_string = true;
+    else if (c == '[' || c == '{')
+      ++depth;
+    else if (c == ']' || c == '}')
+      --depth;
+    else if (c == ',' && depth == 1)
+      want = true;
   }
   return lines;
 }
@@ -116,8 +127,7 @@ void AnswersPathPlanner::parse(std::string_view text, const std::string& source)
     throw Error(source, "line " + std::to_string(line_of(text, e.byte == 0 ? 0 : e.byte - 1)) +
                             ": not valid JSON (" + e.what() + ")");
   }
-  if (!doc.is_array())
-    throw Error(source, "line 1: expected an array of answers");
+  if (!doc.is_array()) throw Error(source, "line 1: expected an array of answers");
   const std::vector<int> lines = entry_lines(text);
   const int n = static_cast<int>(names_.size());
   for (std::size_t k = 0; k < doc.size(); ++k) {
@@ -125,7 +135,8 @@ void AnswersPathPlanner::parse(std::string_view text, const std::string& source)
     const std::string where = "line " + std::to_string(k < lines.size() ? lines[k] : 1) + ": ";
     auto fail = [&](const std::string& what) { throw Error(source, where + what); };
     auto set_of = [&](const char* key) {
-      if (!e.contains(key) || !e[key].is_array()) fail(std::string("'") + key + "' must be a list of part names");
+      if (!e.contains(key) || !e[key].is_array())
+        fail(std::string("'") + key + "' must be a list of part names");
       PartSet s(n);
       for (const auto& v : e[key]) {
         if (!v.is_string()) fail(std::string("'") + key + "' must be a list of part names");
@@ -163,17 +174,19 @@ void AnswersPathPlanner::parse(std::string_view text, const std::string& source)
       std::vector<PathPose> poses;
       for (const auto& p : e["poses"]) {
         if (!p.is_object() || !p.contains("position") || !p.contains("quaternion") ||
-            !p["position"].is_array() || p["position"].size() != 3 ||
-            !p["quaternion"].is_array() || p["quaternion"].size() != 4)
+            !p["position"].is_array() || p["position"].size() != 3 || !p["quaternion"].is_array() ||
+            p["quaternion"].size() != 4)
           fail("a pose needs 'position' [x, y, z] and 'quaternion' [w, x, y, z]");
-        for (const auto& v : p["position"]) if (!v.is_number()) fail("pose values must be numbers");
-        for (const auto& v : p["quaternion"]) if (!v.is_number()) fail("pose values must be numbers");
+        for (const auto& v : p["position"])
+          if (!v.is_number()) fail("pose values must be numbers");
+        for (const auto& v : p["quaternion"])
+          if (!v.is_number()) fail("pose values must be numbers");
         PathPose pose;
         pose.position = Vec3(p["position"][0].get<double>(), p["position"][1].get<double>(),
                              p["position"][2].get<double>());
-        pose.quaternion = Eigen::Quaterniond(
-            p["quaternion"][0].get<double>(), p["quaternion"][1].get<double>(),
-            p["quaternion"][2].get<double>(), p["quaternion"][3].get<double>());
+        pose.quaternion =
+            Eigen::Quaterniond(p["quaternion"][0].get<double>(), p["quaternion"][1].get<double>(),
+                               p["quaternion"][2].get<double>(), p["quaternion"][3].get<double>());
         if (!(pose.quaternion.norm() > 0.0)) fail("zero quaternion");
         pose.quaternion.normalize();
         poses.push_back(pose);

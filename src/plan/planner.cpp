@@ -78,8 +78,7 @@ PlanResult plan(const Assembly& assembly, const ConnectionGraph& graph,
         names += assembly.parts[static_cast<std::size_t>(m[k])].name;
       }
       r.reason = names + " cannot be taken apart: every split is locally fixed, or every " +
-                 "motion tried collides (motions: " + std::string(to_string(options.motions)) +
-                 ")";
+                 "motion tried collides (motions: " + std::string(to_string(options.motions)) + ")";
     } else {
       r.reason = "no feasible disassembly tree: some subassembly cannot be taken apart";
     }

@@ -15,9 +15,12 @@ namespace grasp {
 
 std::string_view to_string(MotionModel m) {
   switch (m) {
-    case MotionModel::translations: return "translations";
-    case MotionModel::hybrid: return "hybrid";
-    case MotionModel::rigid: return "rigid";
+    case MotionModel::translations:
+      return "translations";
+    case MotionModel::hybrid:
+      return "hybrid";
+    case MotionModel::rigid:
+      return "rigid";
   }
   return "?";
 }
@@ -70,13 +73,13 @@ std::string names_of(const Assembly& a, const PartSet& s) {
 
 }  // namespace
 
-GeometricSeparability::GeometricSeparability(const Assembly& assembly,
-                                             const ConnectionGraph& graph, SeparableOptions options)
+GeometricSeparability::GeometricSeparability(const Assembly& assembly, const ConnectionGraph& graph,
+                                             SeparableOptions options)
     : assembly_(&assembly),
       graph_(&graph),
       options_(std::move(options)),
-      sweeper_(assembly, SweepOptions{options_.tolerance > 0.0 ? options_.tolerance
-                                                                : graph.tolerance}) {
+      sweeper_(assembly,
+               SweepOptions{options_.tolerance > 0.0 ? options_.tolerance : graph.tolerance}) {
   const int n = static_cast<int>(assembly.parts.size());
   if (graph.part_count != n)
     throw Error(assembly.source, "SEPARABLE: the connection graph is of another assembly");
@@ -123,7 +126,8 @@ std::vector<Motion> GeometricSeparability::useful_motions(const PartSet& moving,
           symmetries_.push_back(part_symmetry(p, g.tolerance, fo.angular_tolerance));
       }
       const std::vector<PartSymmetry> syms =
-          rigid ? motion_symmetries(symmetries_, g, moving, still, fo) : std::vector<PartSymmetry>{};
+          rigid ? motion_symmetries(symmetries_, g, moving, still, fo)
+                : std::vector<PartSymmetry>{};
       for (const Twist& t : useful_twists(f, syms, tol, fo.angular_tolerance)) {
         const Motion m = Motion::from_twist(t, tol);
         // Hybrid keeps the screws of the threads; rigid every kind.
@@ -211,16 +215,20 @@ Separation GeometricSeparability::test(const PartSet& first, const PartSet& seco
   switch (r.answer) {
     case PathAnswer::movable:
     case PathAnswer::path:
-      return Separation::yes(r.motion, r.moving, "path planner: " + std::string(to_string(r.answer)));
+      return Separation::yes(r.motion, r.moving,
+                             "path planner: " + std::string(to_string(r.answer)));
     case PathAnswer::constrained:
       constrained_.emplace_back(r.constrained_first, r.constrained_second);
       return Separation::no("path planner: constrained by {" +
                             names_of(*assembly_, r.constrained_first) + "} and {" +
                             names_of(*assembly_, r.constrained_second) + "}");
-    case PathAnswer::not_movable: return Separation::no("path planner: not movable");
-    case PathAnswer::not_known: break;
+    case PathAnswer::not_movable:
+      return Separation::no("path planner: not movable");
+    case PathAnswer::not_known:
+      break;
   }
-  return Separation::no("path planner: not known" + (r.reason.empty() ? "" : " (" + r.reason + ")"));
+  return Separation::no("path planner: not known" +
+                        (r.reason.empty() ? "" : " (" + r.reason + ")"));
 }
 
 }  // namespace grasp

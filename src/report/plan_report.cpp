@@ -76,10 +76,14 @@ std::string short_label(const Motion& m) {
       const int k = axis_of(m.direction);
       return k < 0 ? "translate" : std::string(m.direction[k] > 0 ? "+" : "-") + "xyz"[k];
     }
-    case MotionType::twist: return "screw " + line_name(m.axis);
-    case MotionType::rotation: return "turn " + line_name(m.axis);
-    case MotionType::path: return "path";
-    case MotionType::unspecified: return "movable";
+    case MotionType::twist:
+      return "screw " + line_name(m.axis);
+    case MotionType::rotation:
+      return "turn " + line_name(m.axis);
+    case MotionType::path:
+      return "path";
+    case MotionType::unspecified:
+      return "movable";
   }
   return "";
 }
@@ -99,7 +103,9 @@ ordered_json motion_json(const Motion& m, double scale) {
   ordered_json j;
   j["type"] = std::string(to_string(m.type));
   switch (m.type) {
-    case MotionType::translation: j["direction"] = direction(m.direction); break;
+    case MotionType::translation:
+      j["direction"] = direction(m.direction);
+      break;
     case MotionType::twist:
       j["axis_point"] = vec(m.axis_point, scale);
       j["axis"] = direction(m.axis);
@@ -115,15 +121,16 @@ ordered_json motion_json(const Motion& m, double scale) {
       ordered_json poses = ordered_json::array();
       for (const PathPose& p : m.poses) {
         const Eigen::Quaterniond& q = p.quaternion;
-        poses.push_back({{"position", vec(p.position, scale)},
-                         {"quaternion", ordered_json::array({number(q.w(), 1.0), number(q.x(), 1.0),
-                                                             number(q.y(), 1.0),
-                                                             number(q.z(), 1.0)})}});
+        poses.push_back(
+            {{"position", vec(p.position, scale)},
+             {"quaternion", ordered_json::array({number(q.w(), 1.0), number(q.x(), 1.0),
+                                                 number(q.y(), 1.0), number(q.z(), 1.0)})}});
       }
       j["poses"] = std::move(poses);
       break;
     }
-    case MotionType::unspecified: break;
+    case MotionType::unspecified:
+      break;
   }
   return j;
 }
@@ -161,7 +168,7 @@ ordered_json plan_json(const Assembly& assembly, const PlanResult& r,
   j["sequence"] = std::move(seq);
   if (r.status != ExpandStatus::complete || r.sequence.empty()) {
     j["reason"] = r.reason.empty() && assembly.parts.size() < 2 ? "a single part needs no assembly"
-                                                                 : r.reason;
+                                                                : r.reason;
   }
   if (!r.warnings.empty()) j["warnings"] = r.warnings;
   const PlanStats& s = r.stats;
@@ -202,8 +209,8 @@ std::string describe_assembly_step(const Assembly& a, const Operation& op) {
              text_number(std::abs(mo.pitch), scale) + (mo.pitch < 0 ? ", left-hand" : "") + ")";
     case MotionType::rotation:
       return "Bring " + m + " to " + s + " " + from_side(mo.exit) + ", then turn it " +
-             degrees(mo.angle) + " into place (rotation about " + line_name(mo.axis) +
-             " through " + text_vec(mo.axis_point, scale) + ")";
+             degrees(mo.angle) + " into place (rotation about " + line_name(mo.axis) + " through " +
+             text_vec(mo.axis_point, scale) + ")";
     case MotionType::path:
       return "Bring " + m + " to " + s + " along the planned path (" +
              std::to_string(mo.poses.size()) + " poses)";
@@ -251,8 +258,8 @@ void write_plan_dot(std::ostream& out, const Assembly& a, const AndOrGraph& g) {
     const AndArc& arc = g.arc(i);
     out << "  a" << i << " [shape=point, width=0.08];\n"
         << "  n" << arc.parent << " -> a" << i << " [arrowhead=none];\n"
-        << "  a" << i << " -> n" << arc.moving << " [label=\"" << dot_escape(short_label(arc.motion))
-        << "\"];\n"
+        << "  a" << i << " -> n" << arc.moving << " [label=\""
+        << dot_escape(short_label(arc.motion)) << "\"];\n"
         << "  a" << i << " -> n" << arc.still << ";\n";
   }
   out << "}\n";

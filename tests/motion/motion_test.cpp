@@ -2,9 +2,9 @@
 // continuation of infinitesimal twists, each checked against a hand-worked case.
 #include "grasp/motion/motion.h"
 
-#include <numbers>
-
 #include <gtest/gtest.h>
+
+#include <numbers>
 
 #include "grasp/model/error.h"
 

@@ -131,7 +131,7 @@ TEST(GeometricPlan, SimpleNeedsTheScrewMotion) {
     if (names_of(a, op.moving) != "peg") continue;
     screwed = true;
     ASSERT_EQ(op.motion.type, MotionType::twist);
-    EXPECT_TRUE(op.motion.axis.isApprox(Vec3::UnitX()));  // out of the hole, which opens at x = 0…
+    EXPECT_TRUE(op.motion.axis.isApprox(Vec3::UnitX()));  // out of the hole, open on block2's +x face
     EXPECT_NEAR(std::abs(op.motion.pitch), 0.2, 1e-12);
   }
   EXPECT_TRUE(screwed);
@@ -201,7 +201,8 @@ TEST_P(Sandwich, RootHasExactlyTwoOfExponentiallyManyCandidates) {
   rq.separability = &sep;
   const PartSet whole = PartSet::all(n + 2);
   const DecomposeResult r = d.decompose(g, whole, rq);
-  EXPECT_EQ(r.stats.candidates, (std::uint64_t{1} << n) + static_cast<std::uint64_t>(n * (n + 1) / 2));
+  EXPECT_EQ(r.stats.candidates,
+            (std::uint64_t{1} << n) + static_cast<std::uint64_t>(n * (n + 1) / 2));
   // Each feasible partition by its one-part side. The tray is the largest part, so it stays
   // put and the rest leaves it upwards (SEPARABLE reports the side without the largest part).
   std::set<std::string> single;
@@ -244,7 +245,8 @@ TEST(GeometricPlan, SliderFreedOnlyByARotation) {
   const AndArc* arc = root_arc_for_slider(rigid);
   ASSERT_NE(arc, nullptr);
   ASSERT_EQ(arc->motion.type, MotionType::rotation);
-  EXPECT_TRUE(arc->motion.axis.isApprox(Vec3::UnitZ()) || arc->motion.axis.isApprox(-Vec3::UnitZ()));
+  EXPECT_TRUE(arc->motion.axis.isApprox(Vec3::UnitZ()) ||
+              arc->motion.axis.isApprox(-Vec3::UnitZ()));
   EXPECT_NEAR(arc->motion.axis_point.head<2>().norm(), 0.0, 1e-6);
   // Out from under the lid: the slider's φ range [−20°, 20°] must clear 90° (or −90°).
   EXPECT_GE(arc->motion.angle, 110.0 * std::numbers::pi / 180.0 - 1e-9);

@@ -136,8 +136,8 @@ struct TwistCone {
 // LOCAL-FREEDOM (§3.3.3) for S: special cases from the boundary contacts, else the general case.
 [[nodiscard]] TwistCone twist_freedom(const ConnectionGraph& g, const PartSet& s,
                                       const FreedomOptions& options = {});
-[[nodiscard]] TwistCone twist_freedom(const ConnectionGraph& g, const PartSet& s,
-                                      const PartSet& t, const FreedomOptions& options = {});
+[[nodiscard]] TwistCone twist_freedom(const ConnectionGraph& g, const PartSet& s, const PartSet& t,
+                                      const FreedomOptions& options = {});
 
 // Useless motions (§3.3.2): the symmetries of S, of A∖S and of their contact C. A set's symmetry
 // is the common symmetry of its parts (an axis shared by all, or a point shared by all, or an

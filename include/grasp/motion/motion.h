@@ -21,11 +21,10 @@
 // - unspecified: a person (or a recorded answer) said the sides separate.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <compare>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "grasp/geom/types.h"
 #include "grasp/motion/twist.h"

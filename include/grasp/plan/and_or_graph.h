@@ -10,11 +10,11 @@
 //   std::string trees = g.tree_count_string();
 #pragma once
 
+#include <gmpxx.h>
+
 #include <string>
 #include <unordered_map>
 #include <vector>
-
-#include <gmpxx.h>
 
 #include "grasp/model/part_set.h"
 #include "grasp/motion/motion.h"
@@ -59,7 +59,8 @@ class AndOrGraph {
 
   // Exact number of complete AND-trees rooted at node `root` (default node 0):
   // trees(leaf) = 1 for a single part or a unit, trees(n) = Σ over n's arcs of
-  // trees(moving)·trees(still) (0 for a non-leaf without arcs). Costs O(nodes + arcs) big-number operations.
+  // trees(moving)·trees(still) (0 for a non-leaf without arcs). Costs O(nodes + arcs) big-number
+  // operations.
   [[nodiscard]] mpz_class tree_count(int root = 0) const;
   [[nodiscard]] std::string tree_count_string(int root = 0) const;
   // tree_count(i) of every node i, in one pass.

@@ -54,8 +54,8 @@ enum class ExpandStatus {
 };
 
 struct ExpandStats {
-  int nodes_expanded = 0;            // DECOMPOSE calls
-  std::uint64_t candidates = 0;      // partitionings examined, over all nodes
+  int nodes_expanded = 0;        // DECOMPOSE calls
+  std::uint64_t candidates = 0;  // partitionings examined, over all nodes
 };
 
 struct ExpandResult {

@@ -26,11 +26,11 @@ namespace grasp {
 struct PlanOptions {
   std::string method = "generate-test";  // a name of decomposer_names()
   MotionModel motions = MotionModel::hybrid;
-  bool connected = true;                 // --connected (default) / --no-connected
-  GraphMode graph = GraphMode::full;     // --graph full|one
-  double tolerance = 0.0;                // sweep tolerance; 0: the graph's
+  bool connected = true;              // --connected (default) / --no-connected
+  GraphMode graph = GraphMode::full;  // --graph full|one
+  double tolerance = 0.0;             // sweep tolerance; 0: the graph's
   FreedomOptions freedom;
-  PathPlanner* path_planner = nullptr;   // not owned; null: path planning off
+  PathPlanner* path_planner = nullptr;  // not owned; null: path planning off
   Interrupt interrupt;
   std::function<void(const ExpandProgress&)> progress;  // optional
 };
