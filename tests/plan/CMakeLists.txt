@@ -6,5 +6,6 @@ grasp_test(grasp_plan_tests
   path_planner_test.cpp
   geometric_plan_test.cpp
   soundness_test.cpp
+  products_test.cpp
 )
 target_link_libraries(grasp_plan_tests PRIVATE grasp::plan)
