@@ -52,6 +52,11 @@ struct PlanArgs {
   int threads = 0;
 };
 
+// The FILE argument every command takes.
+void add_input_file_option(CLI::App& command, InputArgs& input);
+// A length or depth for messages: three significant digits.
+[[nodiscard]] std::string short_number(double x);
+
 void add_info_command(CLI::App& app, InfoArgs& args);
 void add_contacts_command(CLI::App& app, ContactsArgs& args);
 void add_plan_command(CLI::App& app, PlanArgs& args);

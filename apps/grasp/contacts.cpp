@@ -14,23 +14,10 @@
 #include "grasp/report/connection_graph_report.h"
 
 namespace grasp::cli {
-namespace {
-
-std::string short_number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", x);
-  return buf;
-}
-
-}  // namespace
-
 void add_contacts_command(CLI::App& app, ContactsArgs& args) {
   CLI::App* cmd = app.add_subcommand(
       "contacts", "Find the contacts between the parts: the connection graph (thesis App. A.2)");
-  cmd->add_option("FILE", args.input.file,
-                  "Assembly file (STEP, IGES, BREP, OBJ, STL, PLY, glTF, "
-                  ".grasp.json) or a directory of mesh files")
-      ->required();
+  add_input_file_option(*cmd, args.input);
   cmd->add_option("--json", args.json,
                   "Write the connection graph as JSON to OUT ('-': standard output, the words then "
                   "go to standard error)")

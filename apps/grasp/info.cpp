@@ -67,10 +67,7 @@ std::string faces_text(const Part& part) {
 
 void add_info_command(CLI::App& app, InfoArgs& args) {
   CLI::App* cmd = app.add_subcommand("info", "Describe the parts of an assembly file");
-  cmd->add_option("FILE", args.input.file,
-                  "Assembly file (STEP, IGES, BREP, OBJ, STL, PLY, glTF, "
-                  ".grasp.json) or a directory of mesh files")
-      ->required();
+  add_input_file_option(*cmd, args.input);
   cmd->add_flag("-q,--quiet", args.input.quiet, "No progress line");
 }
 

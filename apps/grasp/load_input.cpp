@@ -6,6 +6,20 @@
 
 namespace grasp::cli {
 
+void add_input_file_option(CLI::App& command, InputArgs& input) {
+  command
+      .add_option("FILE", input.file,
+                  "Assembly file (STEP, IGES, BREP, OBJ, STL, PLY, glTF, .grasp.json) or a "
+                  "directory of mesh files")
+      ->required();
+}
+
+std::string short_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
 LoadResult load_with_progress(const InputArgs& input, const Console& console) {
   Progress progress(console);
   LoadOptions options;

@@ -25,13 +25,7 @@
 namespace grasp::cli {
 namespace {
 
-std::string short_number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", x);
-  return buf;
-}
-
-// Ctrl-C stops planning between two DECOMPOSE calls; the partial graph is still reported.
+// Ctrl-C stops planning between two SEPARABLE calls; the partial graph is still reported.
 std::atomic<bool> g_cancel{false};
 extern "C" void on_interrupt(int /*signal*/) { g_cancel.store(true); }
 
@@ -75,10 +69,7 @@ void write_output(Output& o, const std::string& text) {
 void add_plan_command(CLI::App& app, PlanArgs& args) {
   CLI::App* cmd = app.add_subcommand(
       "plan", "Plan the assembly: every feasible sequence as an AND/OR graph (thesis ch. 3)");
-  cmd->add_option("FILE", args.input.file,
-                  "Assembly file (STEP, IGES, BREP, OBJ, STL, PLY, glTF, .grasp.json) or a "
-                  "directory of mesh files")
-      ->required();
+  add_input_file_option(*cmd, args.input);
   cmd->add_option("--method", args.method,
                   "How subassemblies are split: generate-test (thesis fig. 3.8)")
       ->type_name("M")
