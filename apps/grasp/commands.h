@@ -34,6 +34,7 @@ struct InfoArgs {
 struct ContactsArgs {
   InputArgs input;
   std::optional<std::string> json;  // "-" for standard output
+  std::optional<std::string> dot;   // Graphviz picture of the connection graph
   std::optional<double> tolerance;  // unset: the library's default
   int threads = 0;                  // 0: one per hardware thread
 };

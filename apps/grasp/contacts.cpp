@@ -22,6 +22,8 @@ void add_contacts_command(CLI::App& app, ContactsArgs& args) {
                   "Write the connection graph as JSON to OUT ('-': standard output, the words then "
                   "go to standard error)")
       ->type_name("OUT");
+  cmd->add_option("--dot", args.dot, "Write the connection graph as Graphviz DOT to OUT")
+      ->type_name("OUT");
   cmd->add_option("--tolerance", args.tolerance,
                   "Length tolerance: surfaces closer than L touch (default 1e-6 of the assembly's "
                   "bounding-box diagonal)")
@@ -53,6 +55,14 @@ int run_contacts(const ContactsArgs& args, const Console& console) {
     if (!json_file) throw Error(*args.json, "cannot open the JSON output file for writing");
   }
 
+  if (args.dot && (args.dot->empty() || *args.dot == "-"))
+    throw UsageError("--dot needs a file name");
+  std::ofstream dot_file;
+  if (args.dot) {
+    dot_file.open(*args.dot, std::ios::binary | std::ios::trunc);
+    if (!dot_file) throw Error(*args.dot, "cannot open the DOT output file for writing");
+  }
+
   const LoadResult loaded = load_with_progress(args.input, console);
   const Assembly& assembly = loaded.assembly;
 
@@ -79,6 +89,11 @@ int run_contacts(const ContactsArgs& args, const Console& console) {
     }
   }
 
+  if (args.dot) {
+    write_connection_graph_dot(dot_file, assembly, graph);
+    dot_file.close();
+    if (!dot_file) throw Error(*args.dot, "cannot write the DOT output");
+  }
   if (args.json) {
     const std::string text = dump_json(connection_graph_json(assembly, graph));
     if (json_to_stdout) {

@@ -236,4 +236,40 @@ std::string dump_json(const ordered_json& j) {
   return out;
 }
 
+void write_connection_graph_dot(std::ostream& out, const Assembly& assembly,
+                                const ConnectionGraph& graph) {
+  const auto quoted = [](const std::string& text) {
+    std::string q = "\"";
+    for (char c : text) {
+      if (c == '"' || c == '\\') q += '\\';
+      q += c;
+    }
+    return q + "\"";
+  };
+  out << "graph " << quoted(assembly.name) << " {\n"
+      << "  // Connection graph (thesis fig. 4.4a): parts, and a link per pair in contact.\n"
+      << "  node [shape=ellipse, fontname=\"Helvetica\", fontsize=10];\n"
+      << "  edge [fontname=\"Helvetica\", fontsize=8];\n";
+  for (std::size_t i = 0; i < assembly.parts.size(); ++i)
+    out << "  p" << i << " [label=" << quoted(assembly.parts[i].name) << "];\n";
+  for (const Link& l : graph.links) {
+    // Contact types in their first order of appearance, with counts.
+    std::vector<std::pair<std::string, int>> types;
+    for (const Contact& c : l.contacts) {
+      const std::string t(to_string(c.type));
+      auto it = std::find_if(types.begin(), types.end(), [&](const auto& e) { return e.first == t; });
+      if (it == types.end()) {
+        types.emplace_back(t, 1);
+      } else {
+        ++it->second;
+      }
+    }
+    std::string label;
+    for (const auto& [t, k] : types)
+      label += (label.empty() ? "" : ", ") + t + (k > 1 ? " x" + std::to_string(k) : "");
+    out << "  p" << l.a << " -- p" << l.b << " [label=" << quoted(label) << "];\n";
+  }
+  out << "}\n";
+}
+
 }  // namespace grasp

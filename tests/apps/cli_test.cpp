@@ -466,6 +466,25 @@ TEST(CliContacts, TextListsEachLinkUnderBothParts) {
   EXPECT_EQ(under_peg.find("block1"), std::string::npos) << under_peg;
 }
 
+// The crate's connection graph as a picture: 5 parts, its 6 links (tests/contact/examples_test),
+// the screws' links labelled threaded.
+TEST(CliContacts, DotPictureOfTheConnectionGraph) {
+  const TempDir dir;
+  const std::string dot = (dir.path() / "crate.dot").string();
+  const std::string crate_file =
+      (fs::path(GRASP_DATA_DIR) / "assemblies" / "crate.grasp.json").string();
+  const RunResult r = run_cli({"contacts", crate_file, "--dot", dot, "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(dot);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.rfind("graph \"crate\" {", 0), 0U) << text;
+  std::size_t edges = 0;
+  for (std::size_t at = 0; (at = text.find(" -- ", at)) != std::string::npos; ++at) ++edges;
+  EXPECT_EQ(edges, 6U) << text;
+  EXPECT_NE(text.find("p0 -- p3 [label=\"threaded, planar\"]"), std::string::npos) << text;
+  EXPECT_NE(text.find("p4 [label=\"screw2\"]"), std::string::npos) << text;
+}
+
 TEST(CliContacts, JsonToFileAndWordsToStdout) {
   const TempDir dir;
   const std::string file = (dir.path() / "graph.json").string();

@@ -15,6 +15,10 @@ namespace grasp {
                                                            const ConnectionGraph& graph);
 void write_connection_graph_text(std::ostream& out, const Assembly& assembly,
                                  const ConnectionGraph& graph);
+// Graphviz DOT of the connection graph (thesis fig. 4.4a): a node per part, an edge per link
+// labelled with its contact types ("planar ×2, threaded").
+void write_connection_graph_dot(std::ostream& out, const Assembly& assembly,
+                                const ConnectionGraph& graph);
 // Fixed-format JSON text (deterministic: insertion order, shortest round-trip numbers).
 [[nodiscard]] std::string dump_json(const nlohmann::ordered_json& j);
 
