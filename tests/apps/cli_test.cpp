@@ -318,7 +318,8 @@ TEST(CliWarnings, InterferingPartsAreNamedWithDepth) {
   fs::create_directory(dir.path() / "pair");
   std::ofstream(dir.path() / "pair" / "left.obj") << box_a;
   std::ofstream(dir.path() / "pair" / "right.obj") << shifted;
-  const RunResult r = run_cli({"contacts", (dir.path() / "pair").string()});
+  // --quiet keeps a slow build's progress line out; warnings are printed regardless.
+  const RunResult r = run_cli({"contacts", (dir.path() / "pair").string(), "--quiet"});
   EXPECT_EQ(r.status, 0) << r.err;
   const std::vector<std::string> err = lines(r.err);
   ASSERT_EQ(err.size(), 1U) << r.err;
@@ -649,7 +650,8 @@ TEST(CliPlan, CrateJsonFollowsTheContract) {
 }
 
 TEST(CliPlan, WordsInAssemblyOrder) {
-  const RunResult r = run_cli({"plan", crate()});
+  // --quiet: a slow (sanitizer) build would otherwise show the progress line of a long load.
+  const RunResult r = run_cli({"plan", crate(), "--quiet"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
   const std::vector<std::string> out = lines(r.out);
@@ -720,7 +722,8 @@ TEST(CliPlan, AnswersFileChangesTheGraph) {
   EXPECT_GE(j["stats"]["path_queries"].get<int>(), 1);
   // A bad answers file is bad input, named.
   const std::string bad = dir.file("bad.json", R"([{"first": ["hat"], "second": ["box"], "answer": "movable"}])");
-  expect_bad_input(run_cli({"plan", crate(), "--path-planner", "answers=" + bad}), {"bad.json", "hat"});
+  expect_bad_input(run_cli({"plan", crate(), "--path-planner", "answers=" + bad, "--quiet"}),
+                   {"bad.json", "hat"});
 }
 
 // A person answers through a pipe: a typo is asked again, "movable" is taken, and at the end of
@@ -766,8 +769,8 @@ TEST(CliPlan, RefusesInterferingPartsByName) {
   std::ofstream(dir.path() / "pair" / "left.obj") << "o left\n" << cube;
   std::ofstream(dir.path() / "pair" / "right.obj") << "o right\n" << shifted;
   const std::string pair = (dir.path() / "pair").string();
-  expect_bad_input(run_cli({"plan", pair}), {"'left'", "'right'", "interpenetrate",
-                                             "--allow-interference"});
+  expect_bad_input(run_cli({"plan", pair, "--quiet"}),
+                   {"'left'", "'right'", "interpenetrate", "--allow-interference"});
   const RunResult allowed = run_cli({"plan", pair, "--allow-interference"});
   EXPECT_EQ(allowed.status, 0) << allowed.err;
   EXPECT_NE(allowed.err.find("grasp: warning: "), std::string::npos) << allowed.err;
@@ -798,7 +801,8 @@ TEST(CliPlan, BadOptionsAreUsageErrors) {
   expect_bad_input(run_cli({"plan", crate(), "--graph", "some"}), {"--graph"});
   expect_bad_input(run_cli({"plan", crate(), "--method", "partition"}),
                    {"partition", "generate-test"});
-  expect_bad_input(run_cli({"plan", crate(), "--path-planner", "oracle"}), {"oracle", "ask"});
+  expect_bad_input(run_cli({"plan", crate(), "--path-planner", "oracle", "--quiet"}),
+                   {"oracle", "ask"});
   expect_bad_input(run_cli({"plan", crate(), "--tolerance", "-1"}), {"--tolerance"});
   const RunResult help = run_cli({"plan", "--help"});
   EXPECT_EQ(help.status, 0);
