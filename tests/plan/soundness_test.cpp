@@ -142,28 +142,12 @@ TEST(MotionCheck, EdgeCrossingWithoutContainedVertices) {
   }
 }
 
-double sag(double r, int segments) { return r * (1 - std::cos(kPi / segments)); }
-
-Part tube(const std::string& name, double r_in, double r_out, double z0, double height,
-          int segments, double phase = 0.0) {
-  TubeSpec spec;
-  spec.base = Vec3(0, 0, z0);
-  spec.r_in = r_in;
-  spec.r_out = r_out;
-  spec.height = height;
-  spec.segments = segments;
-  spec.ref = Vec3(std::cos(phase), std::sin(phase), 0);
-  Part p = make_tube(name, spec);
-  p.mesh_deflection = sag(std::max(r_in, r_out), segments);
-  return p;
-}
-
 TEST(MotionCheck, PegSlidesOutOfEqualRadiusHole) {
   // A collar z ∈ [0, 5] with a through-hole of radius 3 (48 facets) and a peg of radius 3
   // (40 facets, turned by 0.05 rad so no facet matches), z ∈ [-2, 8]: the facets differ by up to
   // the sag, which the parts' mesh_deflection covers.
-  const Assembly a =
-      make_assembly({tube("collar", 3, 8, 0, 5, 48), tube("peg", 0, 3, -2, 10, 40, 0.05)});
+  const Assembly a = make_assembly(
+      {faceted_tube("collar", 3, 8, 0, 5, 48), faceted_tube("peg", 0, 3, -2, 10, 40, 0.05)});
   const PartSet peg = one(2, 1), collar = one(2, 0);
   for (const Vec3& d : {Vec3(0, 0, 1), Vec3(0, 0, -1)}) {
     const SeparationCheck c = check_separation(a, peg, collar, Motion::translation(d));
@@ -178,9 +162,9 @@ TEST(MotionCheck, PegSlidesOutOfEqualRadiusHole) {
 // A nut z ∈ [0, 5] with a hole of radius 3 and a screw whose shank fills the hole and whose round
 // head (radius 6) rests on the nut's top (the fixture of tests/sweep/twist_test.cpp).
 Assembly screw_in_nut() {
-  Part nut = tube("nut", 3, 8, 0, 5, 48);
-  Part screw = tube("screw", 0, 3, 0, 5, 40, 0.05);
-  const Part head = tube("head", 0, 6, 5, 2, 40);
+  Part nut = faceted_tube("nut", 3, 8, 0, 5, 48);
+  Part screw = faceted_tube("screw", 0, 3, 0, 5, 40, 0.05);
+  const Part head = faceted_tube("head", 0, 6, 5, 2, 40);
   screw.mesh.append(head.mesh);
   screw.mesh_deflection = std::max(screw.mesh_deflection, head.mesh_deflection);
   return make_assembly({nut, screw});

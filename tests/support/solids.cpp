@@ -1,5 +1,6 @@
 #include "support/solids.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -64,7 +65,8 @@ Part make_box(const std::string& name, const Vec3& lo, const Vec3& hi, bool anal
   Builder b;
   int v[8];
   for (int i = 0; i < 8; ++i) {
-    v[i] = b.vertex({(i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z()});
+    v[i] =
+        b.vertex({(i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z()});
   }
   const Vec3 c = 0.5 * (lo + hi);
   // (normal, four corners in order around the face)
@@ -86,8 +88,10 @@ Part make_frame(const std::string& name, const Vec3& lo, const Vec3& hi, const V
                 const Vec2& hole_hi, bool analytic) {
   Builder b;
   const Vec2 outer[4] = {{lo.x(), lo.y()}, {hi.x(), lo.y()}, {hi.x(), hi.y()}, {lo.x(), hi.y()}};
-  const Vec2 inner[4] = {{hole_lo.x(), hole_lo.y()}, {hole_hi.x(), hole_lo.y()},
-                         {hole_hi.x(), hole_hi.y()}, {hole_lo.x(), hole_hi.y()}};
+  const Vec2 inner[4] = {{hole_lo.x(), hole_lo.y()},
+                         {hole_hi.x(), hole_lo.y()},
+                         {hole_hi.x(), hole_hi.y()},
+                         {hole_lo.x(), hole_hi.y()}};
   int o[2][4], in[2][4];
   for (int z = 0; z < 2; ++z) {
     const double h = z ? hi.z() : lo.z();
@@ -126,8 +130,8 @@ Part make_tube(const std::string& name, const TubeSpec& s, bool analytic) {
   const Vec3 e2 = axis.cross(e1);
   const double two_pi = 2.0 * std::numbers::pi;
   const bool full = s.span >= two_pi - 1e-12;
-  const int m = full ? s.segments
-                     : std::max(1, static_cast<int>(std::ceil(s.segments * s.span / two_pi)));
+  const int m =
+      full ? s.segments : std::max(1, static_cast<int>(std::ceil(s.segments * s.span / two_pi)));
   const int count = full ? m : m + 1;  // angle samples
   auto radial = [&](double theta) { return std::cos(theta) * e1 + std::sin(theta) * e2; };
   auto angle = [&](int k) { return s.start + s.span * k / m; };
@@ -211,9 +215,9 @@ Part make_ball(const std::string& name, const Vec3& center, double radius, int r
     const double phi = std::numbers::pi * i / rings - std::numbers::pi / 2;
     for (int j = 0; j < sectors; ++j) {
       const double theta = 2 * std::numbers::pi * j / sectors;
-      ring[i - 1].push_back(b.vertex(center + radius * Vec3(std::cos(phi) * std::cos(theta),
-                                                             std::cos(phi) * std::sin(theta),
-                                                             std::sin(phi))));
+      ring[i - 1].push_back(
+          b.vertex(center + radius * Vec3(std::cos(phi) * std::cos(theta),
+                                          std::cos(phi) * std::sin(theta), std::sin(phi))));
     }
   }
   const int north = b.vertex(center + radius * Vec3::UnitZ());
@@ -227,7 +231,8 @@ Part make_ball(const std::string& name, const Vec3& center, double radius, int r
     b.triangle(f, north, ring[rings - 2][k], ring[rings - 2][j], high);
     for (int i = 0; i + 1 < rings - 1; ++i) {
       const double phi = std::numbers::pi * (i + 1.5) / rings - std::numbers::pi / 2;
-      const Vec3 dir(std::cos(phi) * std::cos(theta), std::cos(phi) * std::sin(theta), std::sin(phi));
+      const Vec3 dir(std::cos(phi) * std::cos(theta), std::cos(phi) * std::sin(theta),
+                     std::sin(phi));
       b.quad(f, ring[i][j], ring[i][k], ring[i + 1][k], ring[i + 1][j], dir);
     }
   }
@@ -240,7 +245,8 @@ Part make_polyhedron(const std::string& name, const std::vector<Vec3>& vertices,
   part.name = name;
   part.mesh.vertices = vertices;
   for (const auto& f : faces) {
-    for (std::size_t k = 1; k + 1 < f.size(); ++k) part.mesh.triangles.push_back({f[0], f[k], f[k + 1]});
+    for (std::size_t k = 1; k + 1 < f.size(); ++k)
+      part.mesh.triangles.push_back({f[0], f[k], f[k + 1]});
   }
   // Orient consistently by walking across edges (a neighbour must use a shared edge in the
   // opposite direction), then outward by the sign of the volume. Faces may be given either way.
@@ -282,6 +288,24 @@ Assembly make_assembly(std::vector<Part> parts) {
   a.name = "test";
   a.parts = std::move(parts);
   return a;
+}
+
+double chord_sag(double r, int segments) {
+  return r * (1.0 - std::cos(std::numbers::pi / segments));
+}
+
+Part faceted_tube(const std::string& name, double r_in, double r_out, double z0, double height,
+                  int segments, double phase) {
+  TubeSpec spec;
+  spec.base = Vec3(0, 0, z0);
+  spec.r_in = r_in;
+  spec.r_out = r_out;
+  spec.height = height;
+  spec.segments = segments;
+  spec.ref = Vec3(std::cos(phase), std::sin(phase), 0);
+  Part p = make_tube(name, spec);
+  p.mesh_deflection = chord_sag(std::max(r_in, r_out), segments);
+  return p;
 }
 
 }  // namespace grasp::test

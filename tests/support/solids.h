@@ -30,6 +30,13 @@ struct TubeSpec {
 };
 Part make_tube(const std::string& name, const TubeSpec& spec, bool analytic = true);
 
+// The chord sag r·(1 − cos(π/segments)) of a circle of radius r cut into `segments` facets.
+[[nodiscard]] double chord_sag(double r, int segments);
+// A tube along +z from z0, the facets turned by `phase` radians, with its mesh_deflection set to
+// the outer circle's chord sag, as a CAD mesher would report it (the sweeps allow for it).
+Part faceted_tube(const std::string& name, double r_in, double r_out, double z0, double height,
+                  int segments, double phase = 0.0);
+
 // A ball (UV sphere with rings × 2·rings facets).
 Part make_ball(const std::string& name, const Vec3& center, double radius, int rings = 16,
                bool analytic = true);

@@ -12,32 +12,16 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double sag(double r, int segments) { return r * (1 - std::cos(kPi / segments)); }
-
-Part tube(const std::string& name, double r_in, double r_out, double z0, double height,
-          int segments, double phase = 0.0) {
-  test::TubeSpec spec;
-  spec.base = Vec3(0, 0, z0);
-  spec.r_in = r_in;
-  spec.r_out = r_out;
-  spec.height = height;
-  spec.segments = segments;
-  spec.ref = Vec3(std::cos(phase), std::sin(phase), 0);
-  Part p = test::make_tube(name, spec);
-  p.mesh_deflection = sag(r_out, segments);
-  return p;
-}
-
 // A nut z ∈ [0, 5] with a hole of radius 3; a screw whose shank fills the hole and whose head
 // rests on the nut's top. `wing` gives the screw a bar head x ∈ [-5, 5], y ∈ [-1, 1] instead
 // of a round one of radius 6.
 Assembly screw_in_nut(bool wing) {
-  Part nut = tube("nut", 3, 8, 0, 5, 48);
-  Part screw = tube("screw", 0, 3, 0, 5, 40, 0.05);
-  const Part head =
-      wing ? test::make_box("head", {-5, -1, 5}, {5, 1, 7}) : tube("head", 0, 6, 5, 2, 40);
+  Part nut = test::faceted_tube("nut", 3, 8, 0, 5, 48);
+  Part screw = test::faceted_tube("screw", 0, 3, 0, 5, 40, 0.05);
+  const Part head = wing ? test::make_box("head", {-5, -1, 5}, {5, 1, 7})
+                         : test::faceted_tube("head", 0, 6, 5, 2, 40);
   screw.mesh.append(head.mesh);
-  screw.mesh_deflection = std::max(screw.mesh_deflection, sag(6, 40));
+  screw.mesh_deflection = std::max(screw.mesh_deflection, test::chord_sag(6, 40));
   return test::make_assembly({nut, screw});
 }
 
@@ -65,8 +49,8 @@ TEST(TwistSweep, WingHeadPathMustBeClear) {
     a.parts.push_back(test::make_box("bracket", {x0, 3, 9}, {x0 + 2, 4, 10}));
     Sweeper s(a);
     PartSet screw = PartSet::of(3, {1});
-    const SweepResult twist = s.valid_motion(screw, screw.complement(),
-                                             Motion::twist({0, 0, 0}, {0, 0, 1}, kUnscrew));
+    const SweepResult twist =
+        s.valid_motion(screw, screw.complement(), Motion::twist({0, 0, 0}, {0, 0, 1}, kUnscrew));
     const SweepResult pull =
         s.valid_motion(screw, screw.complement(), Motion::translation({0, 0, 1}));
     EXPECT_TRUE(pull.free()) << x0;
@@ -140,8 +124,8 @@ TEST(TwistSweep, CrateScrewsUnscrew) {
     ASSERT_GE(screw, 0);
     const double y = name[5] == '1' ? 15 : 45;
     const PartSet moving = PartSet::of(n, {screw});
-    const SweepResult out = s.valid_motion(moving, moving.complement(),
-                                           Motion::twist({0, y, 5}, {-1, 0, 0}, kUnscrew));
+    const SweepResult out =
+        s.valid_motion(moving, moving.complement(), Motion::twist({0, y, 5}, {-1, 0, 0}, kUnscrew));
     EXPECT_TRUE(out.free()) << name;
     const SweepResult in = s.valid_motion(moving, moving.complement(),
                                           Motion::twist({0, y, 5}, {-1, 0, 0}, -kUnscrew));
