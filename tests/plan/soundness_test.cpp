@@ -1,9 +1,10 @@
 // Independent soundness and completeness tests of the Sequencer (thesis ch. 3: EXPAND over
 // DECOMPOSE over SEPARABLE, §3.2–§3.4).
-//   Soundness: every AND-arc the planner returns, on every bundled example and on 100 random voxel
-//   assemblies, is confirmed by tests/support/motion_check.h, a checker that shares no code with
-//   src/sweep or src/contact (fine sampling, exact triangle-triangle interior intersection,
-//   containment, final separation).
+//   Soundness: every AND-arc the planner returns, on the thesis' bundled examples and on 100 random
+//   voxel assemblies, and every operation of the sequence found for each product of
+//   data/assemblies (issue 4), is confirmed by tests/support/motion_check.h, a checker that shares
+//   no code with src/sweep or src/contact (fine sampling, exact triangle-triangle interior
+//   intersection, containment, final separation).
 //   Completeness: on the same voxel assemblies, every partition of every node into two
 //   face-connected sides that a brute-force search over the six axis directions finds free (from
 //   the grid alone, tests/support/voxels.h) must be an arc of that node.
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -234,56 +236,98 @@ int check_all_arcs(const Assembly& a, const AndOrGraph& g, const std::string& la
   return checked;
 }
 
-TEST(Soundness, EveryArcOfEveryBundledExample) {
-  // Every file of data/assemblies (README.md describes them). The thesis' examples (at most
-  // kFullGraphParts parts) with the full AND/OR graph and every arc checked; the larger products
-  // with a single AND-tree (GraphMode::one) and a deterministic sample of its arcs, sampled more
-  // coarsely (their screws are long), and only in optimised builds. Files planned too slowly for a
-  // unit test are named in kTooSlow, with the time, so that none is skipped silently.
-  constexpr int kFullGraphParts = 8;
-  const std::map<std::string, std::string> kTooSlow = {
-      {"transmission-21.grasp.json", "GraphMode::one takes 5 s in Release (32 082 candidates)"},
-      {"friction-tester.grasp.json", "GraphMode::one takes 8 s in Release (542 826 candidates)"}};
+// Every file of data/assemblies (README.md describes them): the examples the thesis describes,
+// and the products of issue 4, which are too large for the full graph.
+std::vector<std::string> bundled_examples() {
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(GRASP_DATA_DIR "/assemblies")) {
     const std::string name = e.path().filename().string();
     if (name != "README.md") files.push_back(name);
   }
   std::sort(files.begin(), files.end());
-  // The examples the thesis describes must be among them.
-  const std::set<std::string> thesis = {"blocks.obj", "crate.grasp.json", "crate.step",
-                                        "simple.grasp.json", "simple.step"};
-  for (const std::string& known : thesis) {
-    EXPECT_TRUE(std::count(files.begin(), files.end(), known) == 1) << known;
-  }
-  int examples = 0;
-  for (const std::string& file : files) {
+  return files;
+}
+
+const std::set<std::string>& thesis_examples() {
+  static const std::set<std::string> files = {"blocks.obj", "crate.grasp.json", "crate.step",
+                                              "simple.grasp.json", "simple.step"};
+  return files;
+}
+
+PlanResult plan_example(const Assembly& a, GraphMode mode) {
+  PlanOptions o;
+  o.motions = MotionModel::hybrid;  // simple needs the screw; the default for the others
+  o.graph = mode;
+  return plan(a, complete_assembly(a), o);
+}
+
+TEST(Soundness, EveryArcOfTheThesisExamples) {
+  // The full AND/OR graph of each, every arc checked (the first kExampleArcLimit in reduced
+  // builds).
+  const std::vector<std::string> files = bundled_examples();
+  for (const std::string& file : thesis_examples()) {
     SCOPED_TRACE(file);
-    if (kTooSlow.count(file) > 0 || (kReduced && thesis.count(file) == 0)) continue;
+    ASSERT_EQ(std::count(files.begin(), files.end(), file), 1);
     const Assembly a = load_assembly(std::string(GRASP_DATA_DIR "/assemblies/") + file).assembly;
-    const bool full = static_cast<int>(a.parts.size()) <= kFullGraphParts;
-    const ConnectionGraph g = complete_assembly(a);
-    PlanOptions o;
-    o.motions = MotionModel::hybrid;  // simple needs the screw; the default for the others
-    o.graph = full ? GraphMode::full : GraphMode::one;
-    const PlanResult r = plan(a, g, o);
+    const PlanResult r = plan_example(a, GraphMode::full);
     EXPECT_EQ(r.status, ExpandStatus::complete) << r.reason;
     EXPECT_FALSE(r.sequence.empty()) << r.reason;
-    if (!full) {
-      // expand.h: mode `one` keeps only the one AND-tree found, which has parts − 1 arcs.
-      EXPECT_EQ(r.graph.arc_count(), static_cast<int>(a.parts.size()) - 1);
-    }
-    SeparationCheckOptions co = check_options();
-    if (!full) co.max_samples = 100;
-    const int checked = check_all_arcs(a, r.graph, file, full ? kExampleArcLimit : 4, co);
+    const int checked = check_all_arcs(a, r.graph, file, kExampleArcLimit);
     EXPECT_GT(checked, 0);
-    if (!kReduced && full) {
+    if (!kReduced) {
       EXPECT_EQ(checked, r.graph.arc_count());
     }
-    ++examples;
   }
-  EXPECT_GE(examples, 5);
 }
+
+// The products of issue 4 (every other .grasp.json of data/assemblies), one test each: the single
+// AND-tree `grasp plan --graph one` finds, and every one of its parts − 1 operations confirmed
+// by the checker at its full sampling. Release only: the long screw motions of these products
+// take the unoptimised checker minutes (each takes 0.5–25 s in Release).
+class ProductSequence : public testing::TestWithParam<std::string> {};
+
+TEST_P(ProductSequence, EveryOperationSeparates) {
+  if (kReduced) GTEST_SKIP() << "Release only: the checker runs ~100x slower unoptimised";
+  const std::string& file = GetParam();
+  const Assembly a = load_assembly(std::string(GRASP_DATA_DIR "/assemblies/") + file).assembly;
+  const PlanResult r = plan_example(a, GraphMode::one);
+  ASSERT_EQ(r.status, ExpandStatus::complete) << r.reason;
+  // expand.h: mode `one` keeps only the one AND-tree found, which has parts − 1 arcs, and the
+  // sequence is that tree.
+  const int n = static_cast<int>(a.parts.size());
+  ASSERT_EQ(static_cast<int>(r.sequence.size()), n - 1) << r.reason;
+  ASSERT_EQ(r.graph.arc_count(), n - 1);
+  for (std::size_t i = 0; i < r.sequence.size(); ++i) {
+    const Operation& op = r.sequence[i];
+    ASSERT_TRUE(op.motion.sweepable()) << "operation " << i << ": " << to_string(op.motion.type);
+    const SeparationCheck c = check_separation(a, op.moving, op.still, op.motion, check_options());
+    EXPECT_TRUE(c.ok) << file << " operation " << i << ": " << c.failure;
+  }
+}
+
+std::vector<std::string> product_files() {
+  std::vector<std::string> products;
+  for (const std::string& file : bundled_examples()) {
+    const bool json = file.ends_with(".grasp.json");
+    if (json && thesis_examples().count(file) == 0) products.push_back(file);
+  }
+  return products;
+}
+
+TEST(ProductSequence, AllEightProductsAreChecked) {
+  // Issue 4's products (doorbell, doorbell-17, friction-tester, model-engine-12/30/42,
+  // transmission-11/21); a new .grasp.json in data/assemblies joins ProductSequence by itself.
+  EXPECT_GE(product_files().size(), 8U);
+}
+
+INSTANTIATE_TEST_SUITE_P(Bundled, ProductSequence, testing::ValuesIn(product_files()),
+                         [](const testing::TestParamInfo<std::string>& param) {
+                           std::string name = param.param.substr(0, param.param.find('.'));
+                           for (char& c : name) {
+                             if (std::isalnum(static_cast<unsigned char>(c)) == 0) c = '_';
+                           }
+                           return name;
+                         });
 
 // ---- Random voxel assemblies ----
 
