@@ -26,6 +26,7 @@ add_library(grasp_io
   io/occt_reader.cpp
   io/csg.cpp
   io/grasp_json.cpp
+  io/step_writer.cpp
 )
 target_include_directories(grasp_io PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(grasp_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})

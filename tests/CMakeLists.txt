@@ -33,6 +33,7 @@ grasp_test(grasp_io_tests
   io/mesh_reader_test.cpp
   io/occt_reader_test.cpp
   io/grasp_json_test.cpp
+  io/step_export_test.cpp
 )
 grasp_test(grasp_contact_tests
   contact/planar_test.cpp

@@ -8,3 +8,8 @@ target_link_libraries(make_step_examples PRIVATE grasp_warnings
   TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKPrim TKBO TKBool
   TKShHealing TKXSBase TKSTEP TKSTEPBase TKSTEPAttr TKSTEP209 TKIGES TKXCAF TKXDESTEP TKXDEIGES
   TKLCAF TKCAF TKCDF)
+
+# Writes a .grasp.json as STEP (tools/models/export-step runs it on the example products):
+#   export_step data/assemblies/doorbell.grasp.json data/assemblies/doorbell.step
+add_executable(export_step export_step.cpp)
+target_link_libraries(export_step PRIVATE grasp::io grasp_warnings)

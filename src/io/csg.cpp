@@ -202,14 +202,19 @@ TopoDS_Shape boolean(const CsgNode& node, const CsgContext& ctx) {
 
 }  // namespace
 
-TopoDS_Shape place_shape(const TopoDS_Shape& shape, const Pose& pose) {
-  if (pose.is_identity()) return shape;
+TopLoc_Location pose_location(const Pose& pose) {
+  if (pose.is_identity()) return {};
   const Mat3& r = pose.rotation;
   const Vec3& t = pose.translation;
   gp_Trsf trsf;
   trsf.SetValues(r(0, 0), r(0, 1), r(0, 2), t.x(), r(1, 0), r(1, 1), r(1, 2), t.y(), r(2, 0),
                  r(2, 1), r(2, 2), t.z());
-  return shape.Moved(TopLoc_Location(trsf));
+  return TopLoc_Location(trsf);
+}
+
+TopoDS_Shape place_shape(const TopoDS_Shape& shape, const Pose& pose) {
+  if (pose.is_identity()) return shape;
+  return shape.Moved(pose_location(pose));
 }
 
 TopoDS_Shape build_csg(const CsgNode& node, const CsgContext& ctx) {

@@ -237,11 +237,14 @@ void place_part(Part& part, const Pose& pose) {
   part.pose = pose.compose(part.pose);
 }
 
-// Builds a part from its CSG tree, placed by the part's pose.
+// Builds a part from its CSG tree, placed by the part's pose. With `shapes`, also hands over the
+// solid in the part's own frame, keyed by the tree's JSON so that equal parts share a product.
 Part csg_part(const json& shape, const std::string& name, const Pose& pose, const Where& w,
-              const LoadOptions& options, std::vector<std::string>& warnings) {
+              const LoadOptions& options, std::vector<std::string>& warnings,
+              std::vector<PartShape>* shapes) {
   const CsgNode node = csg_node(shape, w);
-  const TopoDS_Shape built = place_shape(build_csg(node, {*w.file, name}), pose);
+  const TopoDS_Shape local = build_csg(node, {*w.file, name});
+  const TopoDS_Shape built = place_shape(local, pose);
   std::vector<TopoDS_Shape> solids;
   for (TopExp_Explorer ex(built, TopAbs_SOLID); ex.More(); ex.Next()) solids.push_back(ex.Current());
   if (solids.size() != 1) {
@@ -251,12 +254,18 @@ Part csg_part(const json& shape, const std::string& name, const Pose& pose, cons
   std::optional<Part> part = solid_to_part(solids.front(), name, *w.file, options, warnings);
   if (!part) w.fail("the shape has no faces");
   part->pose = pose;
+  if (shapes != nullptr) shapes->push_back({name, *w.file + "#" + shape.dump(), local, pose});
   return std::move(*part);
 }
 
 }  // namespace
 
 LoadResult read_grasp_json(const std::filesystem::path& path, const LoadOptions& options) {
+  return read_grasp_json(path, options, nullptr);
+}
+
+LoadResult read_grasp_json(const std::filesystem::path& path, const LoadOptions& options,
+                           std::vector<PartShape>* shapes) {
   silence_opencascade();
   const std::string file = path.string();
   std::ifstream in(path, std::ios::binary);
@@ -317,7 +326,8 @@ LoadResult read_grasp_json(const std::filesystem::path& path, const LoadOptions&
       options.progress("building part " + name, static_cast<double>(i) / parts.size());
     }
     if (shape != nullptr) {
-      assembly.parts.push_back(csg_part(*shape, name, pose, w.at("shape"), options, result.warnings));
+      assembly.parts.push_back(
+          csg_part(*shape, name, pose, w.at("shape"), options, result.warnings, shapes));
       continue;
     }
     const Where wf = w.at("file");
@@ -328,10 +338,22 @@ LoadResult read_grasp_json(const std::filesystem::path& path, const LoadOptions&
       wf.fail("file '" + rel + "' not found (looked for " + target.string() + ")");
     }
     LoadResult inner;
+    std::vector<PartShape> inner_shapes;
+    const bool nested_json = target.filename().string().ends_with(".grasp.json");
+    if (shapes != nullptr && !nested_json) {
+      wf.fail("file '" + rel + "' is not a .grasp.json; only CSG parts have exact solids to write");
+    }
     try {
-      inner = load_assembly(target, options);
+      inner = shapes != nullptr ? read_grasp_json(target, options, &inner_shapes)
+                                : load_assembly(target, options);
     } catch (const Error& e) {
       wf.fail("cannot load file '" + rel + "': " + e.what());
+    }
+    const bool single_shape = inner_shapes.size() == 1;
+    for (PartShape& ps : inner_shapes) {
+      ps.name = single_shape ? name : name + "/" + ps.name;
+      ps.pose = pose.compose(ps.pose);
+      shapes->push_back(std::move(ps));
     }
     const int offset = static_cast<int>(assembly.parts.size());
     const bool single = inner.assembly.parts.size() == 1;

@@ -11,6 +11,7 @@
 // Costs: one OpenCASCADE Boolean per child beyond the first of each Boolean node.
 #pragma once
 
+#include <TopLoc_Location.hxx>
 #include <TopoDS_Shape.hxx>
 #include <string>
 #include <vector>
@@ -52,7 +53,8 @@ struct CsgContext {
 // Boolean fails or yields no solid.
 [[nodiscard]] TopoDS_Shape build_csg(const CsgNode& node, const CsgContext& context);
 
-// A gp_Trsf-backed location for a pose (rotation must be orthonormal).
+// A gp_Trsf-backed location for a pose (rotation must be orthonormal), and the shape moved by it.
+[[nodiscard]] TopLoc_Location pose_location(const Pose& pose);
 [[nodiscard]] TopoDS_Shape place_shape(const TopoDS_Shape& shape, const Pose& pose);
 
 }  // namespace grasp::detail

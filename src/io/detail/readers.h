@@ -3,8 +3,12 @@
 // grasp::Error naming the file.
 #pragma once
 
+#include <TopoDS_Shape.hxx>
 #include <filesystem>
+#include <string>
+#include <vector>
 
+#include "grasp/geom/types.h"
 #include "grasp/io/load.h"
 
 namespace grasp::detail {
@@ -21,5 +25,23 @@ namespace grasp::detail {
 
 // GRASP's assembly description (.grasp.json, docs/grasp-json.md).
 [[nodiscard]] LoadResult read_grasp_json(const std::filesystem::path& path, const LoadOptions& options);
+
+// One part's exact solid, for writers: `shape` in the part's own frame (its CSG tree built, the
+// tree's own placements included), `pose` placing it in the assembly. Parts whose `key`s are
+// equal have identical trees (the same file and the same JSON), so a writer may store one
+// product and place it several times.
+struct PartShape {
+  std::string name;
+  std::string key;
+  TopoDS_Shape shape;
+  Pose pose;
+};
+
+// As above, and also collects every part's solid into `shapes`, in part order. Parts included
+// from a file must then come from another .grasp.json (their names and poses composed as the
+// loader composes them); a mesh or CAD file throws grasp::Error naming the part.
+[[nodiscard]] LoadResult read_grasp_json(const std::filesystem::path& path,
+                                         const LoadOptions& options,
+                                         std::vector<PartShape>* shapes);
 
 }  // namespace grasp::detail
