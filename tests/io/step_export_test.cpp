@@ -24,14 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Unoptimised or sanitizer builds run OpenCASCADE's meshing and the contact search far slower;
-// there only the two smallest products are compared.
-#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
-constexpr bool kReduced = true;
-#else
-constexpr bool kReduced = false;
-#endif
-
 fs::path data(const std::string& name) { return fs::path(GRASP_DATA_DIR) / "assemblies" / name; }
 
 std::string bytes(const fs::path& p) {
@@ -64,9 +56,6 @@ class ProductStep : public testing::TestWithParam<std::string> {};
 
 TEST_P(ProductStep, CommittedStepIsTheExportOfTheDescription) {
   const std::string& product = GetParam();
-  if (kReduced && product != "doorbell-17" && product != "transmission-11") {
-    GTEST_SKIP() << "Release only (OpenCASCADE Booleans and meshing are slow unoptimised)";
-  }
   TempDir tmp;
   const fs::path out = tmp.path / (product + ".step");
   const StepExport e = export_step(data(product + ".grasp.json"), out);
@@ -78,9 +67,6 @@ TEST_P(ProductStep, CommittedStepIsTheExportOfTheDescription) {
 
 TEST_P(ProductStep, StepReadsBackAsTheSameProduct) {
   const std::string& product = GetParam();
-  if (kReduced && product != "doorbell-17" && product != "transmission-11") {
-    GTEST_SKIP() << "Release only (OpenCASCADE Booleans and meshing are slow unoptimised)";
-  }
   const Assembly json = load_assembly(data(product + ".grasp.json")).assembly;
   const Assembly step = load_assembly(data(product + ".step")).assembly;
   ASSERT_EQ(step.parts.size(), json.parts.size());
