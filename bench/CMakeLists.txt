@@ -9,3 +9,10 @@ add_executable(grasp_plan_bench plan_bench.cpp
 target_include_directories(grasp_plan_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(grasp_plan_bench PRIVATE GRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(grasp_plan_bench PRIVATE grasp::core benchmark::benchmark grasp_warnings)
+
+# The thesis-style table of the example products (Table 4.1, 6.5): a plain program with per-run
+# deadlines; scripts/bench-products runs it.
+add_executable(grasp_products_table products_table.cpp)
+target_compile_definitions(grasp_products_table PRIVATE
+  GRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/data" GRASP_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_link_libraries(grasp_products_table PRIVATE grasp::core CLI11::CLI11 grasp_warnings)
