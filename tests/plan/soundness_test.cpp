@@ -280,7 +280,8 @@ TEST(Soundness, EveryArcOfTheThesisExamples) {
   }
 }
 
-// The products of issue 4 (every other .grasp.json of data/assemblies), one test each: the single
+// The products of issue 4 (every other file of data/assemblies: the .grasp.json descriptions and
+// their STEP twins, whose fasteners have no threads and slide out), one test each: the single
 // AND-tree `grasp plan --graph one` finds, and every one of its parts − 1 operations confirmed
 // by the checker at its full sampling. Release only: the long screw motions of these products
 // take the unoptimised checker minutes (each takes 0.5–25 s in Release).
@@ -308,21 +309,22 @@ TEST_P(ProductSequence, EveryOperationSeparates) {
 std::vector<std::string> product_files() {
   std::vector<std::string> products;
   for (const std::string& file : bundled_examples()) {
-    const bool json = file.ends_with(".grasp.json");
-    if (json && thesis_examples().count(file) == 0) products.push_back(file);
+    if (thesis_examples().count(file) == 0) products.push_back(file);
   }
   return products;
 }
 
-TEST(ProductSequence, AllEightProductsAreChecked) {
+TEST(ProductSequence, AllEightProductsAndTheirStepTwinsAreChecked) {
   // Issue 4's products (doorbell, doorbell-17, friction-tester, model-engine-12/30/42,
-  // transmission-11/21); a new .grasp.json in data/assemblies joins ProductSequence by itself.
-  EXPECT_GE(product_files().size(), 8U);
+  // transmission-11/21), each as .grasp.json and .step; a new file in data/assemblies joins
+  // ProductSequence by itself.
+  EXPECT_GE(product_files().size(), 16U);
 }
 
 INSTANTIATE_TEST_SUITE_P(Bundled, ProductSequence, testing::ValuesIn(product_files()),
                          [](const testing::TestParamInfo<std::string>& param) {
-                           std::string name = param.param.substr(0, param.param.find('.'));
+                           std::string name = param.param;
+                           if (name.ends_with(".grasp.json")) name.resize(name.size() - 11);
                            for (char& c : name) {
                              if (std::isalnum(static_cast<unsigned char>(c)) == 0) c = '_';
                            }
