@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "support/files.h"
+
 extern char** environ;
 
 namespace {
@@ -119,30 +121,8 @@ std::string simple_assembly() {
   return (fs::path(GRASP_DATA_DIR) / "assemblies" / "simple.grasp.json").string();
 }
 
-// A fresh directory for files written at test time.
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "grasp_cli_test_XXXXXX").string();
-    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  [[nodiscard]] std::string file(const std::string& name, const std::string& contents) const {
-    const fs::path p = path_ / name;
-    std::ofstream(p, std::ios::binary) << contents;
-    return p.string();
-  }
-  [[nodiscard]] const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using grasp::test::read_bytes;
+using grasp::test::TempDir;
 
 // Bytes that are no file format: a fixed linear congruential sequence, so the test is the same
 // on every run. 1000 bytes is no whole number of binary-STL records (84 + 50 n).
@@ -235,7 +215,7 @@ TEST(CliBadInput, SolidWithoutFaces) {
 }
 
 TEST(CliBadInput, BinaryGarbageWithMeshExtension) {
-  const TempDir dir;
+  const TempDir dir("grasp_cli_test");
   for (const char* name : {"garbage.stl", "garbage.ply", "garbage.obj"}) {
     const std::string file = dir.file(name, garbage(1000));
     const RunResult r = run_cli({"contacts", file});
@@ -295,7 +275,7 @@ TEST(CliWarnings, OpenMeshWarnsAndSucceeds) {
 
 TEST(CliWarnings, InterferingPartsAreNamedWithDepth) {
   // Two boxes overlapping by 0.25 along x: interference, reported; the contacts still print.
-  const TempDir dir;
+  const TempDir dir("grasp_cli_test");
   const std::string box_a =
       "o left\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
       "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\n"
@@ -470,14 +450,13 @@ TEST(CliContacts, TextListsEachLinkUnderBothParts) {
 // The crate's connection graph as a picture: 5 parts, its 6 links (tests/contact/examples_test),
 // the screws' links labelled threaded.
 TEST(CliContacts, DotPictureOfTheConnectionGraph) {
-  const TempDir dir;
+  const TempDir dir("grasp_cli_test");
   const std::string dot = (dir.path() / "crate.dot").string();
   const std::string crate_file =
       (fs::path(GRASP_DATA_DIR) / "assemblies" / "crate.grasp.json").string();
   const RunResult r = run_cli({"contacts", crate_file, "--dot", dot, "--quiet"});
   ASSERT_EQ(r.status, 0) << r.err;
-  std::ifstream in(dot);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = read_bytes(dot);
   EXPECT_EQ(text.rfind("graph \"crate\" {", 0), 0U) << text;
   std::size_t edges = 0;
   for (std::size_t at = 0; (at = text.find(" -- ", at)) != std::string::npos; ++at) ++edges;
@@ -487,13 +466,12 @@ TEST(CliContacts, DotPictureOfTheConnectionGraph) {
 }
 
 TEST(CliContacts, JsonToFileAndWordsToStdout) {
-  const TempDir dir;
+  const TempDir dir("grasp_cli_test");
   const std::string file = (dir.path() / "graph.json").string();
   const RunResult r = run_cli({"contacts", simple_assembly(), "--json", file});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("threaded contact"), std::string::npos) << r.out;
-  std::ifstream in(file);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = read_bytes(file);
   const RunResult to_stdout = run_cli({"contacts", simple_assembly(), "--json", "-", "-q"});
   EXPECT_EQ(text, to_stdout.out);
 }
@@ -688,12 +666,11 @@ TEST(CliPlan, GraphOneStopsAtTheFirstTree) {
 }
 
 TEST(CliPlan, DotPictureHasABoxPerNodeAndADotPerArc) {
-  const TempDir dir;
+  const TempDir dir("grasp_cli_test");
   const std::string dot = (dir.path() / "crate.dot").string();
   const RunResult r = run_cli({"plan", crate(), "--dot", dot, "--quiet"});
   ASSERT_EQ(r.status, 0) << r.err;
-  std::ifstream in(dot);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = read_bytes(dot);
   EXPECT_EQ(text.rfind("digraph \"crate\" {", 0), 0U) << text;
   const auto count = [&](const std::string& what) {
     std::size_t n = 0;
@@ -710,7 +687,7 @@ TEST(CliPlan, DotPictureHasABoxPerNodeAndADotPerArc) {
 // declared movable: one node ({box, lid}) and two arcs more, 4 trees (see
 // tests/plan/geometric_plan_test.cpp for the derivation).
 TEST(CliPlan, AnswersFileChangesTheGraph) {
-  const TempDir dir;
+  const TempDir dir("grasp_cli_test");
   const std::string answers = dir.file(
       "answers.json",
       R"([{"first": ["cargo"], "second": ["box", "lid"], "answer": "movable"}])");
@@ -750,7 +727,7 @@ TEST(CliPlan, AskReadsAnswersFromAPipe) {
 }
 
 TEST(CliPlan, RefusesInterferingPartsByName) {
-  const TempDir dir;
+  const TempDir dir("grasp_cli_test");
   fs::create_directory(dir.path() / "pair");
   const std::string cube =
       "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
@@ -779,9 +756,8 @@ TEST(CliPlan, RefusesInterferingPartsByName) {
 
 // A thread declared where no cylindrical contact is: warned by number and point, then ignored.
 TEST(CliPlan, MisplacedThreadIsWarned) {
-  const TempDir dir;
-  std::ifstream in(simple_assembly());
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const TempDir dir("grasp_cli_test");
+  std::string text = read_bytes(simple_assembly());
   const std::string good = "\"point\": [20, 0, 20]";
   ASSERT_NE(text.find(good), std::string::npos);
   text.replace(text.find(good), good.size(), "\"point\": [20, 0, 35]");

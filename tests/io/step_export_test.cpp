@@ -6,10 +6,8 @@
 // cylindrical ones with fewer constraints).
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -18,6 +16,7 @@
 #include "grasp/io/export.h"
 #include "grasp/io/load.h"
 #include "grasp/model/error.h"
+#include "support/files.h"
 
 namespace grasp {
 namespace {
@@ -26,42 +25,19 @@ namespace fs = std::filesystem;
 
 fs::path data(const std::string& name) { return fs::path(GRASP_DATA_DIR) / "assemblies" / name; }
 
-std::string bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// A fresh directory under the system's temporary directory, removed at the end of the test.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    const testing::TestInfo* t = testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string("grasp-step-export-") + t->test_suite_name() + "-" + t->name();
-    for (char& c : name) c = (c == '/') ? '_' : c;
-    path = fs::temp_directory_path() / name;
-    keep = std::getenv("GRASP_KEEP_TEMP") != nullptr;
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    if (!keep) fs::remove_all(path, ec);
-  }
-  bool keep = false;
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-};
+using test::read_bytes;
+using test::TempDir;
 
 class ProductStep : public testing::TestWithParam<std::string> {};
 
 TEST_P(ProductStep, CommittedStepIsTheExportOfTheDescription) {
   const std::string& product = GetParam();
-  TempDir tmp;
-  const fs::path out = tmp.path / (product + ".step");
+  const TempDir tmp("grasp_step_export");
+  const fs::path out = tmp.path() / (product + ".step");
   const StepExport e = export_step(data(product + ".grasp.json"), out);
   EXPECT_GT(e.parts, 0);
   EXPECT_LE(e.products, e.parts);
-  EXPECT_TRUE(bytes(out) == bytes(data(product + ".step")))
+  EXPECT_TRUE(read_bytes(out) == read_bytes(data(product + ".step")))
       << "data/assemblies/" << product << ".step is stale: run tools/models/export-step";
 }
 
@@ -132,8 +108,8 @@ INSTANTIATE_TEST_SUITE_P(Examples, ProductStep,
 TEST(ExportStep, EqualSolidsShareOneProductAndNamesAreKept) {
   // The crate (§1.2): box, cargo, lid and two screws of one shape (the same CSG tree, placed by
   // two poses) — four products, five instances; the reader names parts by instance.
-  TempDir tmp;
-  const fs::path out = tmp.path / "crate.step";
+  const TempDir tmp("grasp_step_export");
+  const fs::path out = tmp.path() / "crate.step";
   const StepExport e = export_step(data("crate.grasp.json"), out);
   EXPECT_EQ(e.parts, 5);
   EXPECT_EQ(e.products, 4);
@@ -144,23 +120,23 @@ TEST(ExportStep, EqualSolidsShareOneProductAndNamesAreKept) {
   for (const Part& p : a.parts) names.push_back(p.name);
   EXPECT_EQ(names, (std::vector<std::string>{"box", "cargo", "lid", "screw1", "screw2"}));
   // Exporting again gives the same bytes (the header's time stamp is fixed).
-  const fs::path again = tmp.path / "again.step";
+  const fs::path again = tmp.path() / "again.step";
   (void)export_step(data("crate.grasp.json"), again);
-  EXPECT_TRUE(bytes(again) == bytes(out)) << "two exports differ";
+  EXPECT_TRUE(read_bytes(again) == read_bytes(out)) << "two exports differ";
 }
 
 TEST(ExportStep, NestedDescriptionsComposeNamesAndPoses) {
   // An outer description placing a copy of simple.grasp.json 500 along x: its parts come out
   // named "<part>/<inner part>", moved by the outer pose.
-  TempDir tmp;
-  const fs::path outer = tmp.path / "two.grasp.json";
+  const TempDir tmp("grasp_step_export");
+  const fs::path outer = tmp.path() / "two.grasp.json";
   std::ofstream(outer) << R"({"name": "two", "parts": [
     {"name": "left", "file": ")"
                        << data("simple.grasp.json").string() << R"("},
     {"name": "right", "file": ")"
                        << data("simple.grasp.json").string()
                        << R"(", "pose": {"translation": [500, 0, 0]}}]})";
-  const fs::path out = tmp.path / "two.step";
+  const fs::path out = tmp.path() / "two.step";
   const StepExport e = export_step(outer, out);
   EXPECT_EQ(e.parts, 6);
   const Assembly a = load_assembly(out).assembly;
@@ -177,15 +153,15 @@ TEST(ExportStep, NestedDescriptionsComposeNamesAndPoses) {
 }
 
 TEST(ExportStep, BadInputIsAnErrorNamingTheFile) {
-  TempDir tmp;
+  const TempDir tmp("grasp_step_export");
   // Not a description.
-  EXPECT_THROW((void)export_step(data("crate.step"), tmp.path / "x.step"), Error);
+  EXPECT_THROW((void)export_step(data("crate.step"), tmp.path() / "x.step"), Error);
   // A part from a mesh file has no exact solid to write: the error names the part.
-  const fs::path with_mesh = tmp.path / "mesh.grasp.json";
+  const fs::path with_mesh = tmp.path() / "mesh.grasp.json";
   std::ofstream(with_mesh) << R"({"name": "m", "parts": [{"name": "blocks", "file": ")"
                            << data("blocks.obj").string() << R"("}]})";
   try {
-    (void)export_step(with_mesh, tmp.path / "m.step");
+    (void)export_step(with_mesh, tmp.path() / "m.step");
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
     const std::string what = e.what();
@@ -195,7 +171,7 @@ TEST(ExportStep, BadInputIsAnErrorNamingTheFile) {
   }
   // An output that cannot be written.
   try {
-    (void)export_step(data("crate.grasp.json"), tmp.path / "no" / "such" / "dir" / "c.step");
+    (void)export_step(data("crate.grasp.json"), tmp.path() / "no" / "such" / "dir" / "c.step");
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("c.step"), std::string::npos) << e.what();

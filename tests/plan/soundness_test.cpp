@@ -254,9 +254,11 @@ const std::set<std::string>& thesis_examples() {
   return files;
 }
 
+// Plans `a` from its connection graph with the default (hybrid) motions, which the thesis'
+// "simple" needs for its screw.
 PlanResult plan_example(const Assembly& a, GraphMode mode) {
   PlanOptions o;
-  o.motions = MotionModel::hybrid;  // simple needs the screw; the default for the others
+  o.motions = MotionModel::hybrid;
   o.graph = mode;
   return plan(a, complete_assembly(a), o);
 }
@@ -502,10 +504,7 @@ TEST(Soundness, EveryArcOfRandomVoxelAssemblies) {
     SCOPED_TRACE(case_name(c));
     const LoadedVoxels v = load_case(c);
     ASSERT_EQ(static_cast<int>(v.assembly.parts.size()), c.parts);
-    const ConnectionGraph g = complete_assembly(v.assembly);
-    PlanOptions o;
-    o.graph = GraphMode::full;
-    const PlanResult r = plan(v.assembly, g, o);
+    const PlanResult r = plan_example(v.assembly, GraphMode::full);
     ASSERT_EQ(r.status, ExpandStatus::complete) << r.reason;
     total_checked += check_all_arcs(v.assembly, r.graph, case_name(c), kArcLimit);
   }
@@ -519,10 +518,7 @@ TEST(Completeness, AxisFreePartitionsOfRandomVoxelAssemblies) {
     SCOPED_TRACE(case_name(c));
     const LoadedVoxels v = load_case(c);
     ASSERT_EQ(static_cast<int>(v.assembly.parts.size()), c.parts);
-    const ConnectionGraph g = complete_assembly(v.assembly);
-    PlanOptions o;
-    o.graph = GraphMode::full;
-    const PlanResult r = plan(v.assembly, g, o);
+    const PlanResult r = plan_example(v.assembly, GraphMode::full);
     ASSERT_EQ(r.status, ExpandStatus::complete) << r.reason;
     const AndOrGraph& graph = r.graph;
     const auto face = face_sharing_pairs(v.voxels);
