@@ -23,7 +23,7 @@ struct Expected {
 void run(benchmark::State& state, const grasp::Assembly& a, grasp::GraphMode mode,
          const Expected* expected) {
   const grasp::ConnectionGraph g = grasp::complete_assembly(a);
-  grasp::PlanOptions o;
+  grasp::PlanRequest o;
   o.graph = mode;
   grasp::PlanResult r;
   for (auto _ : state) {
@@ -62,6 +62,14 @@ void board_one(benchmark::State& state) {
   run(state, grasp::test::chip_board(12), grasp::GraphMode::one, nullptr);
 }
 
+// `--graph one` on boards of N chips: N SEPARABLE calls (the lazy search of expand.h), each
+// sweeping one chip against the rest. Target: 400 chips < 0.5 s.
+void board_one_n(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  run(state, grasp::test::chip_board(n), grasp::GraphMode::one, nullptr);
+  state.counters["calls_per_chip"] = state.counters["separable_calls"].value / n;
+}
+
 void crate_full(benchmark::State& state) {
   const grasp::Assembly a =
       grasp::load_assembly(GRASP_DATA_DIR "/assemblies/crate.grasp.json").assembly;
@@ -78,6 +86,16 @@ BENCHMARK(board_one)
     ->Name("plan_one/board12")
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(board_one_n)
+    ->Name("plan_one/board")
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(400)
+    ->Arg(800)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(3)
     ->ReportAggregatesOnly(true);
 BENCHMARK(crate_full)
     ->Name("plan_full/crate")

@@ -37,10 +37,8 @@
 #include "grasp/io/load.h"
 #include "grasp/model/assembly.h"
 #include "grasp/model/part_set.h"
-#include "grasp/plan/decomposer.h"
 #include "grasp/plan/interrupt.h"
 #include "grasp/plan/planner.h"
-#include "grasp/plan/separable.h"
 
 #ifndef GRASP_BUILD_TYPE
 #define GRASP_BUILD_TYPE ""
@@ -198,33 +196,34 @@ struct NodeOutcome {
   std::int64_t geometric_calls = 0;
 };
 
-// DECOMPOSE of the root with a fresh SEPARABLE, as plan() would set it up (hybrid motions,
-// connected partitionings only).
+// The run's request: the method, hybrid motions, connected partitionings, a deadline.
+grasp::PlanRequest request_for(const std::string& method, grasp::GraphMode mode, double limit) {
+  grasp::PlanRequest rq;
+  rq.method = grasp::parse_method(method);
+  rq.graph = mode;
+  rq.separable.motions = grasp::MotionModel::hybrid;
+  rq.decompose.connected = true;
+  rq.interrupt = grasp::Interrupt::after(
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit)));
+  return rq;
+}
+
+// DECOMPOSE of the root in a fresh planning context, as plan() sets it up.
 NodeOutcome partition_root(const grasp::Assembly& a, const grasp::ConnectionGraph& g,
                            const std::string& method, double limit, Heartbeat& heartbeat) {
-  const grasp::Interrupt deadline = grasp::Interrupt::after(
-      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit)));
-  const auto t0 = Clock::now();
-  std::unique_ptr<grasp::Decomposer> d = grasp::make_decomposer(method);
-  grasp::SeparableOptions so;
-  so.motions = grasp::MotionModel::hybrid;
-  so.interrupt = deadline;
-  grasp::GeometricSeparability separable(a, g, so);
-  grasp::DecomposeRequest rq;
-  rq.connected = true;
-  rq.separability = &separable;
-  rq.interrupt = deadline;
-  rq.progress = [&heartbeat](std::uint64_t n) {
-    heartbeat.beat(std::to_string(n) + " candidates");
+  grasp::PlanRequest rq = request_for(method, grasp::GraphMode::full, limit);
+  rq.progress = [&heartbeat](const grasp::PlanProgress& p) {
+    heartbeat.beat(std::to_string(p.candidates) + " candidates");
   };
-  const grasp::DecomposeResult r = d->decompose(g, grasp::PartSet::all(g.part_count), rq);
+  grasp::PlanningContext context(a, g, rq);
+  const grasp::NodeDecomposition d =
+      grasp::decompose_node(context, grasp::PartSet::all(g.part_count));
   NodeOutcome o;
-  o.seconds = since(t0);
-  o.interrupted = r.interrupted;
-  o.feasible = r.feasible.size();
-  o.candidates = r.stats.candidates;
-  const grasp::SeparableStats& s = separable.stats();
-  o.geometric_calls = s.calls - s.constrained_pruned - s.fixed_pruned;
+  o.seconds = d.seconds;
+  o.interrupted = d.result.interrupted;
+  o.feasible = d.result.feasible.size();
+  o.candidates = d.result.stats.candidates;
+  o.geometric_calls = d.separable.geometric_calls();
   return o;
 }
 
@@ -242,14 +241,8 @@ struct PlanOutcome {
 PlanOutcome plan_once(const grasp::Assembly& a, const grasp::ConnectionGraph& g,
                       const std::string& method, grasp::GraphMode mode, double limit,
                       Heartbeat& heartbeat) {
-  grasp::PlanOptions o;
-  o.method = method;
-  o.motions = grasp::MotionModel::hybrid;
-  o.connected = true;
-  o.graph = mode;
-  o.interrupt = grasp::Interrupt::after(
-      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit)));
-  o.progress = [&heartbeat](const grasp::ExpandProgress& p) {
+  grasp::PlanRequest o = request_for(method, mode, limit);
+  o.progress = [&heartbeat](const grasp::PlanProgress& p) {
     heartbeat.beat(std::to_string(p.nodes) + " nodes, " + std::to_string(p.arcs) + " arcs, " +
                    std::to_string(p.candidates) + " candidates");
   };

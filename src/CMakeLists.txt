@@ -14,6 +14,8 @@ add_library(grasp::geom ALIAS grasp_geom)
 add_library(grasp_model
   model/assembly.cpp
   model/part_set.cpp
+  model/twist.cpp
+  model/motion.cpp
 )
 target_link_libraries(grasp_model PUBLIC grasp::geom PRIVATE grasp_warnings)
 add_library(grasp::model ALIAS grasp_model)

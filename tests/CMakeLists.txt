@@ -28,6 +28,8 @@ grasp_test(grasp_geom_tests
   geom/bvh_test.cpp
   geom/polygon2_test.cpp
   model/part_set_test.cpp
+  model/twist_test.cpp
+  model/motion_test.cpp
 )
 grasp_test(grasp_io_tests
   io/mesh_reader_test.cpp

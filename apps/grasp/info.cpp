@@ -111,8 +111,7 @@ int run_info(const InfoArgs& args, const Console& console) {
     const auto name = [&a](int k) {
       return k >= 0 && k < static_cast<int>(a.parts.size()) ? a.parts[k].name : "?";
     };
-    out << "  " << (f.kind.empty() ? std::string("fixed") : f.kind) << ": " << name(f.a) << " and "
-        << name(f.b) << '\n';
+    out << "  " << to_string(f.kind) << ": " << name(f.a) << " and " << name(f.b) << '\n';
   }
 
   out << "warnings:";

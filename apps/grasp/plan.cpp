@@ -1,6 +1,6 @@
 // `grasp plan FILE`: the AND/OR graph of assembly sequences (thesis ch. 3), one sequence in
-// words, JSON (DESIGN.md "plan --json") and a DOT picture. Interfering parts are refused by name
-// unless --allow-interference: every blocking relation built on them would be suspect.
+// words, JSON (docs/design.md "plan --json") and a DOT picture. The policy (contacts, then
+// interference refused by name unless --allow-interference) is the library's analyse_assembly.
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -10,13 +10,11 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "commands.h"
-#include "grasp/contact/connection_graph.h"
-#include "grasp/contact/interference.h"
 #include "grasp/model/error.h"
-#include "grasp/plan/decomposer.h"
 #include "grasp/plan/path_planner.h"
 #include "grasp/plan/planner.h"
 #include "grasp/report/connection_graph_report.h"
@@ -116,7 +114,13 @@ int run_plan(const PlanArgs& args, const Console& console) {
   if (args.threads < 0)
     throw UsageError("--threads must be 0 (one per hardware thread) or more, got " +
                      std::to_string(args.threads));
-  (void)make_decomposer(args.method);  // an unknown method fails before the long load
+  // Bad option values fail before the long load.
+  PlanRequest request;
+  request.method = parse_method(args.method);
+  request.separable.motions = parse_motion_model(args.motions);
+  request.graph = parse_graph_mode(args.graph);
+  request.decompose.connected = !args.no_connected;
+  if (args.tolerance) request.tolerance = *args.tolerance;
   Output json = open_output(args.json, true, "json");
   Output dot = open_output(args.dot, false, "dot");
   if (dot.to_stdout) throw UsageError("--dot needs a file name");
@@ -124,39 +128,19 @@ int run_plan(const PlanArgs& args, const Console& console) {
   const LoadResult loaded = load_with_progress(args.input, console);
   const Assembly& assembly = loaded.assembly;
 
-  ContactOptions contact_options;
-  if (args.tolerance) contact_options.tolerance = *args.tolerance;
-  contact_options.threads = args.threads;
-  const auto t0 = std::chrono::steady_clock::now();
-  ConnectionGraph graph;
+  AnalysisOptions analysis;
+  if (args.tolerance) analysis.contacts.tolerance = *args.tolerance;
+  analysis.contacts.threads = args.threads;
+  analysis.allow_interference = args.allow_interference;
+  AssemblyAnalysis an;
   {
     Progress progress(console);
-    contact_options.progress = [&progress](double f) { progress.update("contacts", f); };
-    graph = complete_assembly(assembly, contact_options);
+    analysis.progress = [&progress](std::string_view phase, double f) {
+      progress.update(std::string(phase), f);
+    };
+    an = analyse_assembly(assembly, analysis);
   }
-  warn_unused_threads(assembly, graph, console);
-  std::vector<Interference> interferences;
-  {
-    Progress progress(console);
-    contact_options.progress = [&progress](double f) { progress.update("interference", f); };
-    interferences = find_interferences(assembly, contact_options);
-  }
-  const double contact_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!interferences.empty()) {
-    std::string list;
-    for (const Interference& i : interferences) {
-      if (!list.empty()) list += "; ";
-      list += "'" + assembly.parts[i.a].name + "' and '" + assembly.parts[i.b].name +
-              "' interpenetrate by about " + short_number(i.depth);
-    }
-    if (!args.allow_interference) {
-      throw Error(assembly.source,
-                  list + " (more than the tolerance " + short_number(graph.tolerance) +
-                      "); fix the model, or plan anyway with --allow-interference");
-    }
-    console.warning(list + "; planning anyway (--allow-interference)");
-  }
+  for (const std::string& w : an.warnings) console.warning(w);
 
   std::vector<std::string> names;
   for (const Part& p : assembly.parts) names.push_back(p.name);
@@ -164,33 +148,26 @@ int run_plan(const PlanArgs& args, const Console& console) {
   // clean.
   std::unique_ptr<PathPlanner> path_planner =
       make_path_planner(args.path_planner, names, std::cin, std::cerr);
-
-  PlanOptions options;
-  options.method = args.method;
-  options.motions = parse_motion_model(args.motions);
-  options.connected = !args.no_connected;
-  options.graph = args.graph == "one" ? GraphMode::one : GraphMode::full;
-  if (args.tolerance) options.tolerance = *args.tolerance;
-  options.path_planner = path_planner->name() == "off" ? nullptr : path_planner.get();
+  request.path_planner = path_planner.get();
   g_cancel.store(false);
-  options.interrupt.cancel = &g_cancel;
+  request.interrupt.cancel = &g_cancel;
   PlanResult result;
   {
     Progress progress(console);
-    options.progress = [&progress](const ExpandProgress& p) {
+    request.progress = [&progress](const PlanProgress& p) {
       progress.status("plan", std::to_string(p.nodes_expanded) + " nodes expanded, " +
                                   std::to_string(p.nodes) + " nodes, " + std::to_string(p.arcs) +
                                   " arcs, " + std::to_string(p.candidates) + " candidates tested");
     };
     auto previous = std::signal(SIGINT, on_interrupt);
-    result = plan(assembly, graph, options);
+    result = plan(assembly, an.graph, request);
     std::signal(SIGINT, previous == SIG_ERR ? SIG_DFL : previous);
   }
   for (const std::string& w : result.warnings) console.warning(w);
   if (result.status == ExpandStatus::interrupted)
     console.warning("planning interrupted: the graph below is partial");
 
-  const PlanReportContext context{args.method, options.motions, contact_seconds};
+  const PlanReportContext context{request.method, request.separable.motions, an.seconds};
   if (json.to_stdout || json.file.is_open())
     write_output(json, dump_json(plan_json(assembly, result, context)));
   if (dot.file.is_open()) {

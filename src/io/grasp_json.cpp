@@ -197,7 +197,8 @@ CsgNode csg_node(const json& v, const Where& w) {
                                        : CsgKind::intersection;
     const json& of = array(required(v, "of", w), w.at("of"));
     if (of.empty()) w.at("of").fail("a " + type + " needs at least one shape");
-    for (std::size_t i = 0; i < of.size(); ++i) node.children.push_back(csg_node(of[i], w.at("of").at(i)));
+    for (std::size_t i = 0; i < of.size(); ++i)
+      node.children.push_back(csg_node(of[i], w.at("of").at(i)));
   } else {
     w.fail("unknown primitive '" + type +
            "' (expected box, cylinder, cone, sphere, extrusion, union, difference, intersection)");
@@ -246,7 +247,8 @@ Part csg_part(const json& shape, const std::string& name, const Pose& pose, cons
   const TopoDS_Shape local = build_csg(node, {*w.file, name});
   const TopoDS_Shape built = place_shape(local, pose);
   std::vector<TopoDS_Shape> solids;
-  for (TopExp_Explorer ex(built, TopAbs_SOLID); ex.More(); ex.Next()) solids.push_back(ex.Current());
+  for (TopExp_Explorer ex(built, TopAbs_SOLID); ex.More(); ex.Next())
+    solids.push_back(ex.Current());
   if (solids.size() != 1) {
     w.fail("the shape is " + std::to_string(solids.size()) +
            " separate solids; a part must be one solid");
@@ -316,7 +318,8 @@ LoadResult read_grasp_json(const std::filesystem::path& path, const LoadOptions&
     }
     const json* shape = optional(p, "shape");
     const json* ref = optional(p, "file");
-    if ((shape == nullptr) == (ref == nullptr)) w.fail("a part needs exactly one of 'shape' and 'file'");
+    if ((shape == nullptr) == (ref == nullptr))
+      w.fail("a part needs exactly one of 'shape' and 'file'");
     Pose pose;
     if (const json* ps = optional(p, "pose")) {
       expect_object(*ps, w.at("pose"), {"translation", "rotation"});
@@ -332,7 +335,8 @@ LoadResult read_grasp_json(const std::filesystem::path& path, const LoadOptions&
     }
     const Where wf = w.at("file");
     const std::string rel = string(*ref, wf);
-    const std::filesystem::path target = std::filesystem::path(rel).is_absolute() ? std::filesystem::path(rel) : dir / rel;
+    const std::filesystem::path target =
+        std::filesystem::path(rel).is_absolute() ? std::filesystem::path(rel) : dir / rel;
     std::error_code ec;
     if (!std::filesystem::exists(target, ec)) {
       wf.fail("file '" + rel + "' not found (looked for " + target.string() + ")");
@@ -420,11 +424,11 @@ LoadResult read_grasp_json(const std::filesystem::path& path, const LoadOptions&
         if (*ends[k] < 0) w.at("parts").at(k).fail("unknown part '" + n + "'");
       }
       if (pair.a == pair.b) w.at("parts").fail("a part cannot be fixed to itself");
-      pair.kind = "glued";
       if (const json* k = optional(f, "kind")) {
-        pair.kind = string(*k, w.at("kind"));
-        if (pair.kind != "glued" && pair.kind != "press-fit" && pair.kind != "welded") {
-          w.at("kind").fail("unknown kind '" + pair.kind + "' (expected 'glued', 'press-fit' or 'welded')");
+        try {
+          pair.kind = parse_fixed_kind(string(*k, w.at("kind")));
+        } catch (const Error& e) {
+          w.at("kind").fail(e.what());
         }
       }
       assembly.fixed.push_back(pair);

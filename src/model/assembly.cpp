@@ -2,8 +2,31 @@
 
 #include <map>
 #include <set>
+#include <string>
+
+#include "grasp/model/error.h"
 
 namespace grasp {
+
+std::string_view to_string(FixedKind kind) {
+  switch (kind) {
+    case FixedKind::glued:
+      return "glued";
+    case FixedKind::press_fit:
+      return "press-fit";
+    case FixedKind::welded:
+      return "welded";
+  }
+  return "?";
+}
+
+FixedKind parse_fixed_kind(std::string_view name) {
+  if (name == "glued") return FixedKind::glued;
+  if (name == "press-fit") return FixedKind::press_fit;
+  if (name == "welded") return FixedKind::welded;
+  throw Error("unknown kind '" + std::string(name) +
+              "' (expected 'glued', 'press-fit' or 'welded')");
+}
 
 Box3 Assembly::bounding_box() const {
   Box3 b;

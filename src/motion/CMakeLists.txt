@@ -5,11 +5,9 @@ find_library(GRASP_CDDGMP_LIBRARY cddgmp REQUIRED)
 find_library(GRASP_GMP_LIBRARY gmp REQUIRED)
 
 add_library(grasp_motion
-  motion.cpp
-  twist.cpp
   local_freedom.cpp
   useful_directions.cpp
-  detail/exact_cone.cpp
+  exact_cone.cpp
 )
 add_library(grasp::motion ALIAS grasp_motion)
 target_include_directories(grasp_motion PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -6,7 +6,7 @@
 #include <unordered_map>
 
 #include "grasp/model/error.h"
-#include "motion/detail/exact_cone.h"
+#include "grasp/motion/exact_cone.h"
 
 namespace grasp {
 
@@ -18,7 +18,7 @@ struct ConeCache::Impl {
       return h;
     }
   };
-  std::unordered_map<std::vector<double>, detail::ExactCone, Hash> cones;
+  std::unordered_map<std::vector<double>, ExactCone, Hash> cones;
   std::int64_t hits = 0, misses = 0;
 };
 
@@ -31,10 +31,10 @@ namespace {
 
 using Eigen::MatrixXd;
 
-// detail::exact_cone through the options' cache, when there is one. The key is the matrix's
+// exact_cone through the options' cache, when there is one. The key is the matrix's
 // shape and entries, exactly.
-detail::ExactCone cached_exact_cone(const MatrixXd& a, const FreedomOptions& options) {
-  if (options.cache == nullptr) return detail::exact_cone(a);
+ExactCone cached_exact_cone(const MatrixXd& a, const FreedomOptions& options) {
+  if (options.cache == nullptr) return exact_cone(a);
   std::vector<double> key;
   key.reserve(static_cast<std::size_t>(a.size()) + 1);
   key.push_back(static_cast<double>(a.cols()));
@@ -46,7 +46,7 @@ detail::ExactCone cached_exact_cone(const MatrixXd& a, const FreedomOptions& opt
     return it->second;
   }
   ++c.misses;
-  return c.cones.emplace(std::move(key), detail::exact_cone(a)).first->second;
+  return c.cones.emplace(std::move(key), exact_cone(a)).first->second;
 }
 using Eigen::VectorXd;
 
@@ -162,7 +162,7 @@ TwistCone restricted_cone(const std::vector<PointPlaneConstraint>& constraints,
   const std::vector<Row> merged = merge_directions(rows, options.angular_tolerance);
   MatrixXd a(static_cast<Eigen::Index>(merged.size()), basis.cols());
   for (std::size_t i = 0; i < merged.size(); ++i) a.row(static_cast<Eigen::Index>(i)) = merged[i];
-  const detail::ExactCone cone = cached_exact_cone(a, options);
+  const ExactCone cone = cached_exact_cone(a, options);
   std::vector<VectorXd> lin, rays;
   for (const VectorXd& l : cone.lineality) lin.push_back(basis * l);
   for (const VectorXd& r : cone.rays) rays.push_back(basis * r);
@@ -261,7 +261,7 @@ TranslationCone translational_freedom(const std::vector<Vec3>& normals,
   const std::vector<Vec3> merged = merge_directions(rows, options.angular_tolerance);
   MatrixXd a(static_cast<Eigen::Index>(merged.size()), 3);
   for (std::size_t i = 0; i < merged.size(); ++i) a.row(static_cast<Eigen::Index>(i)) = merged[i];
-  const detail::ExactCone cone = cached_exact_cone(a, options);
+  const ExactCone cone = cached_exact_cone(a, options);
   const std::vector<VectorXd> lin = orthonormalize(cone.lineality);
   const std::vector<VectorXd> rays = reduce_rays(cone.rays, lin);
   TranslationCone out;

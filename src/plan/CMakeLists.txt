@@ -1,4 +1,7 @@
 add_library(grasp_plan
+  plan_request.cpp
+  planning_context.cpp
+  separability.cpp
   and_or_graph.cpp
   partitionings.cpp
   decomposer.cpp

@@ -8,58 +8,83 @@
 
 namespace grasp {
 
+DecomposeResult Decomposer::decompose_all(const PartSet& node, SeparabilityTest& separability) {
+  DecomposeResult r;
+  PartitionCallback collect([&r](FeasiblePartition&& f) {
+    r.feasible.push_back(std::move(f));
+    return true;
+  });
+  DecomposeOutcome o = decompose(node, separability, collect);
+  r.interrupted = o.interrupted;
+  r.warnings = std::move(o.warnings);
+  r.stats = o.stats;
+  return r;
+}
+
+void Decomposer::check_node(const PartSet& node) const {
+  if (node.universe() != context_->part_count() || node.empty())
+    throw Error(std::string(name()) +
+                " decomposer: the node is empty or not a set of the graph's parts");
+}
+
 namespace {
 
-// SEPARABLE on one candidate; records it when feasible. Returns false to stop.
-bool test_candidate(const Partitioning& p, const DecomposeRequest& request, DecomposeResult& r) {
-  if (request.interrupt.triggered()) {
+// SEPARABLE on one candidate; passes it on when feasible. Returns false to stop.
+bool test_candidate(const Partitioning& p, const PlanningContext& context,
+                    SeparabilityTest& separability, PartitionSink& sink, DecomposeOutcome& r) {
+  if (context.interrupt().triggered()) {
     r.interrupted = true;
     return false;
   }
   ++r.stats.candidates;
-  if (request.progress && request.progress_every > 0 &&
-      r.stats.candidates % request.progress_every == 0)
-    request.progress(r.stats.candidates);
-  Separation s = request.separability->test(p.first, p.second);
-  if (s.separable) {
-    const bool first_moves = s.moving == MovingSide::first;
-    r.feasible.push_back(
-        {first_moves ? p.first : p.second, first_moves ? p.second : p.first, std::move(s.motion)});
-  }
-  return true;
+  const std::uint64_t every = context.request().decompose.progress_every;
+  if (every > 0 && r.stats.candidates % every == 0) sink.progress(r.stats.candidates);
+  Separation s = separability.test(p.first, p.second);
+  if (!s.separable) return true;
+  const bool first_moves = s.moving == MovingSide::first;
+  if (sink.feasible({first_moves ? p.first : p.second, first_moves ? p.second : p.first,
+                     std::move(s.motion)}))
+    return true;
+  r.stopped = true;
+  return false;
 }
 
 }  // namespace
 
-DecomposeResult GenerateTestDecomposer::decompose(const ConnectionGraph& graph, const PartSet& node,
-                                                  const DecomposeRequest& request) {
-  if (request.separability == nullptr)
-    throw Error("generate-test decomposer: the request has no separability test");
-  if (node.universe() != graph.part_count || node.empty())
-    throw Error("generate-test decomposer: the node is empty or not a set of the graph's parts");
-  DecomposeResult r;
-  if (request.connected) {
-    for_each_conn_partitioning(
-        graph, node, [&](const Partitioning& p) { return test_candidate(p, request, r); });
+DecomposeOutcome GenerateTestDecomposer::decompose(const PartSet& node,
+                                                   SeparabilityTest& separability,
+                                                   PartitionSink& sink) {
+  check_node(node);
+  const PlanningContext& ctx = context();
+  DecomposeOutcome r;
+  const auto visit = [&](const Partitioning& p) {
+    return test_candidate(p, ctx, separability, sink, r);
+  };
+  if (ctx.request().decompose.connected) {
+    for_each_conn_partitioning(ctx.graph(), node, visit);
   } else {
     const std::uint64_t count = partitioning_count(node.size());
     if (count > kManyPartitionings)
       r.warnings.push_back("testing all " + std::to_string(count) + " partitionings of " +
                            std::to_string(node.size()) +
                            " parts (more than 2^20); consider connected partitionings only");
-    for_each_partitioning(node,
-                          [&](const Partitioning& p) { return test_candidate(p, request, r); });
+    for_each_partitioning(node, visit);
   }
   return r;
 }
 
-std::vector<std::string> decomposer_names() { return {"generate-test"}; }
+std::vector<std::string> decomposer_names() { return method_names(); }
 
-std::unique_ptr<Decomposer> make_decomposer(std::string_view name) {
-  if (name == "generate-test") return std::make_unique<GenerateTestDecomposer>();
-  std::string known;
-  for (const std::string& n : decomposer_names()) known += (known.empty() ? "" : ", ") + n;
-  throw Error("unknown decomposition method '" + std::string(name) + "' (known: " + known + ")");
+std::unique_ptr<Decomposer> make_decomposer(Method method, PlanningContext& context) {
+  switch (method) {
+    case Method::generate_test:
+      return std::make_unique<GenerateTestDecomposer>(context);
+  }
+  throw Error("make_decomposer: unknown method");
+}
+
+std::unique_ptr<Decomposer> make_decomposer(std::string_view name, PlanningContext& context) {
+  return make_decomposer(parse_method(name), context);
 }
 
 }  // namespace grasp

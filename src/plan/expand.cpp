@@ -12,27 +12,24 @@ namespace {
 
 class Expander {
  public:
-  Expander(const ConnectionGraph& graph, Decomposer& decomposer, const ExpandRequest& request,
-           ExpandResult& result)
-      : graph_(graph), decomposer_(decomposer), request_(request), r_(result) {
-    rq_ = request.decompose;
-    rq_.interrupt = request.interrupt;
-    if (request.progress) {
-      rq_.progress = [this](std::uint64_t in_node) {
-        request_.progress({r_.stats.nodes_expanded, r_.graph.node_count(), r_.graph.arc_count(),
-                           r_.stats.candidates + in_node});
-      };
-    }
-  }
+  Expander(Decomposer& decomposer, SeparabilityTest& separability, ExpandResult& result)
+      : context_(decomposer.context()),
+        decomposer_(decomposer),
+        separability_(separability),
+        r_(result) {}
 
   // EXPAND(A) of fig. 3.7: every feasible partitioning becomes an arc, both children expanded.
   void full(int node) {
     if (stopped_ || !expanded_.emplace(node, true).second) return;
     if (r_.graph.node(node).size() < 2 || is_unit(node)) return;
     const PartSet parts = r_.graph.node(node);  // copy: add_node may reallocate
-    DecomposeResult d = decompose(parts);
+    std::vector<FeasiblePartition> feasible;
+    decompose(parts, [&feasible](FeasiblePartition&& f) {
+      feasible.push_back(std::move(f));
+      return true;
+    });
     if (stopped_) return;
-    for (FeasiblePartition& f : d.feasible) {
+    for (FeasiblePartition& f : feasible) {
       const int m = r_.graph.add_node(f.moving);
       const int s = r_.graph.add_node(f.still);
       r_.graph.add_arc(node, m, s, std::move(f.motion));
@@ -42,34 +39,55 @@ class Expander {
     }
   }
 
-  // Depth-first search for one AND-tree below `parts`; adds only the tree's nodes and arcs.
-  // Returns the node index, or -1 when `parts` has no complete tree (remembered).
+  // Depth-first search for one AND-tree below `parts`, taking the node's partitionings lazily:
+  // the enumeration stops at the first whose children both have a tree. Adds the tree's nodes
+  // and arcs. Returns the node index, or -1 when `parts` has no complete tree (remembered).
   int one(const PartSet& parts) {
     if (parts.size() == 1) return r_.graph.add_node(parts);
     if (const int u = r_.graph.add_node(parts); is_unit(u)) return u;
     if (const auto it = solved_.find(parts); it != solved_.end()) return it->second;
     if (failed_.count(parts) != 0 || stopped_) return -1;
-    DecomposeResult d = decompose(parts);
-    for (FeasiblePartition& f : d.feasible) {
-      if (stopped_) return -1;
+    int found = -1;
+    decompose(parts, [&](FeasiblePartition&& f) {
+      if (stopped_) return false;
       const int m = one(f.moving);
-      if (m < 0) continue;
+      if (m < 0) return !stopped_;
       const int s = one(f.still);
-      if (s < 0) continue;
-      const int node = r_.graph.add_node(parts);
-      r_.graph.add_arc(node, m, s, std::move(f.motion));
-      solved_.emplace(parts, node);
-      return node;
-    }
+      if (s < 0) return !stopped_;
+      found = r_.graph.add_node(parts);
+      r_.graph.add_arc(found, m, s, std::move(f.motion));
+      solved_.emplace(parts, found);
+      return false;
+    });
+    if (found >= 0) return found;
     if (!stopped_) failed_.emplace(parts, true);
     return -1;
   }
 
+  [[nodiscard]] bool stopped() const { return stopped_; }
+
  private:
-  // Whether `node` is one of the request's units (marking it as such in the graph).
+  // The sink of one node: counts what it passes on and turns candidate counts into progress.
+  class NodeSink final : public PartitionSink {
+   public:
+    NodeSink(Expander& e, std::function<bool(FeasiblePartition&&)> take)
+        : e_(e), take_(std::move(take)) {}
+    bool feasible(FeasiblePartition&& p) override {
+      ++seen;
+      return take_(std::move(p));
+    }
+    void progress(std::uint64_t in_node) override { e_.report(in_node); }
+    std::size_t seen = 0;
+
+   private:
+    Expander& e_;
+    std::function<bool(FeasiblePartition&&)> take_;
+  };
+
+  // Whether `node` is one of the context's units (marking it as such in the graph).
   bool is_unit(int node) {
     const PartSet& p = r_.graph.node(node);
-    for (const PartSet& u : request_.units) {
+    for (const PartSet& u : context_.units()) {
       if (u == p) {
         if (r_.graph.arcs_of(node).empty()) r_.graph.mark_unit(node);
         return true;
@@ -78,43 +96,44 @@ class Expander {
     return false;
   }
 
-  DecomposeResult decompose(const PartSet& parts) {
-    if (request_.interrupt.triggered()) {
+  void decompose(const PartSet& parts, std::function<bool(FeasiblePartition&&)> take) {
+    if (context_.interrupt().triggered()) {
       stop();
-      return {};
+      return;
     }
-    DecomposeResult d = decomposer_.decompose(graph_, parts, rq_);
+    NodeSink sink(*this, std::move(take));
+    DecomposeOutcome d = decomposer_.decompose(parts, separability_, sink);
     ++r_.stats.nodes_expanded;
-    if (d.feasible.empty() && !d.interrupted) r_.stuck.push_back(parts);
+    if (sink.seen == 0 && !d.interrupted && !d.stopped && !stopped_) r_.stuck.push_back(parts);
     r_.stats.candidates += d.stats.candidates;
     for (std::string& w : d.warnings) r_.warnings.push_back(std::move(w));
     if (d.interrupted) stop();
-    if (request_.progress)
-      request_.progress({r_.stats.nodes_expanded, r_.graph.node_count(), r_.graph.arc_count(),
-                         r_.stats.candidates});
-    return d;
+    report(0);
   }
+
+  void report(std::uint64_t in_node) const {
+    if (context_.request().progress)
+      context_.request().progress({r_.stats.nodes_expanded, r_.graph.node_count(),
+                                   r_.graph.arc_count(), r_.stats.candidates + in_node});
+  }
+
   void stop() {
     stopped_ = true;
     r_.status = ExpandStatus::interrupted;
     r_.reason = "stopped by the deadline or cancel request";
   }
 
- public:
   bool stopped_ = false;
-
- private:
-  const ConnectionGraph& graph_;
+  const PlanningContext& context_;
   Decomposer& decomposer_;
-  const ExpandRequest& request_;
-  DecomposeRequest rq_;
+  SeparabilityTest& separability_;
   ExpandResult& r_;
   std::unordered_map<int, bool> expanded_;
   std::unordered_map<PartSet, bool, PartSetHash> failed_;
   std::unordered_map<PartSet, int, PartSetHash> solved_;
 };
 
-// The depth-first search of mode `one` leaves behind the subtrees of children whose sibling then
+// The depth-first search of mode `one` leaves behind the nodes of children whose sibling then
 // failed; the result keeps only the tree hanging from the root (each solved node has exactly
 // one arc). Found by the soundness test: 42 arcs for the 42-part engine instead of 41.
 AndOrGraph only_the_tree(const AndOrGraph& g) {
@@ -137,20 +156,22 @@ AndOrGraph only_the_tree(const AndOrGraph& g) {
 
 }  // namespace
 
-ExpandResult expand(const ConnectionGraph& graph, Decomposer& decomposer,
-                    const ExpandRequest& request) {
-  if (graph.part_count < 1) throw Error("expand: the assembly has no parts");
-  if (request.decompose.separability == nullptr)
-    throw Error("expand: the request has no separability test");
+ExpandResult expand(Decomposer& decomposer, SeparabilityTest& separability) {
+  const PlanningContext& context = decomposer.context();
+  const int n = context.part_count();
+  if (n < 1) throw Error("expand: the assembly has no parts");
+  if (!context.request().decompose.connected && !decomposer.specs().supports_unconnected)
+    throw Error("plan: method '" + std::string(decomposer.name()) +
+                "' cannot enumerate unconnected partitions");
   ExpandResult r;
-  const PartSet whole = PartSet::all(graph.part_count);
+  const PartSet whole = PartSet::all(n);
   r.graph = AndOrGraph(whole);
-  Expander e(graph, decomposer, request, r);
-  if (request.mode == GraphMode::full) {
+  Expander e(decomposer, separability, r);
+  if (context.request().graph == GraphMode::full) {
     e.full(0);
-  } else if (graph.part_count > 1) {
+  } else if (n > 1) {
     const int root = e.one(whole);  // node 0 already holds `whole`, so add_node returns 0
-    if (root < 0 && !e.stopped_) {
+    if (root < 0 && !e.stopped()) {
       r.status = ExpandStatus::no_sequence;
       r.reason = "no feasible disassembly tree: some subassembly cannot be taken apart";
     }

@@ -95,14 +95,6 @@ std::vector<int> entry_lines(std::string_view text) {
 
 }  // namespace
 
-PathResult OffPathPlanner::query(const PathQuery& q) {
-  check_query(q);
-  PathResult r;
-  r.answer = PathAnswer::not_movable;
-  r.reason = "path planning is off";
-  return r;
-}
-
 AnswersPathPlanner::AnswersPathPlanner(const std::filesystem::path& file,
                                        std::vector<std::string> part_names)
     : names_(std::move(part_names)) {
@@ -327,7 +319,7 @@ PathResult AskPathPlanner::query(const PathQuery& q) {
 std::unique_ptr<PathPlanner> make_path_planner(std::string_view spec,
                                                std::vector<std::string> part_names,
                                                std::istream& in, std::ostream& out) {
-  if (spec == "off") return std::make_unique<OffPathPlanner>();
+  if (spec == "off") return nullptr;
   if (spec == "ask") return std::make_unique<AskPathPlanner>(in, out, std::move(part_names));
   if (spec.substr(0, 8) == "answers=" && spec.size() > 8)
     return std::make_unique<AnswersPathPlanner>(std::filesystem::path(std::string(spec.substr(8))),

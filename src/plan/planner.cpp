@@ -2,61 +2,88 @@
 #include "grasp/plan/planner.h"
 
 #include <chrono>
+#include <cstdio>
 #include <functional>
 #include <memory>
+#include <string>
 #include <utility>
 
 #include "grasp/model/error.h"
 #include "grasp/plan/decomposer.h"
+#include "grasp/plan/separable.h"
 
 namespace grasp {
 
-std::vector<PartSet> fixed_groups(const Assembly& assembly) {
-  const int n = static_cast<int>(assembly.parts.size());
-  // Union-find over the declared pairs.
-  std::vector<int> parent(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) parent[static_cast<std::size_t>(i)] = i;
-  const std::function<int(int)> root = [&](int i) {
-    while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)];
-    return i;
-  };
-  for (const FixedPair& f : assembly.fixed) parent[static_cast<std::size_t>(root(f.a))] = root(f.b);
-  std::vector<PartSet> groups;
-  for (int r = 0; r < n; ++r) {
-    if (root(r) != r) continue;
-    PartSet g(n);
-    for (int i = 0; i < n; ++i)
-      if (root(i) == r) g.insert(i);
-    if (g.size() > 1) groups.push_back(std::move(g));
-  }
-  return groups;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-PlanResult plan(const Assembly& assembly, const ConnectionGraph& graph,
-                const PlanOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  if (graph.part_count != static_cast<int>(assembly.parts.size()))
-    throw Error(assembly.source, "plan: the connection graph is of another assembly");
-  std::unique_ptr<Decomposer> decomposer = make_decomposer(options.method);
-  if (!options.connected && !decomposer->specs().supports_unconnected)
-    throw Error("plan: method '" + options.method + "' cannot enumerate unconnected partitions");
+// Three significant digits, for messages.
+std::string short_number(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", x);
+  return b;
+}
 
-  SeparableOptions so;
-  so.motions = options.motions;
-  so.freedom = options.freedom;
-  so.tolerance = options.tolerance;
-  so.path_planner = options.path_planner;
-  so.interrupt = options.interrupt;
-  GeometricSeparability separable(assembly, graph, so);
+std::string names_of(const Assembly& assembly, const PartSet& s) {
+  std::string names;
+  const std::vector<int> m = s.members();
+  for (std::size_t k = 0; k < m.size(); ++k) {
+    if (k > 0) names += k + 1 == m.size() ? " and " : ", ";
+    names += assembly.parts[static_cast<std::size_t>(m[k])].name;
+  }
+  return names;
+}
 
-  ExpandRequest rq;
-  rq.mode = options.graph;
-  rq.decompose.connected = options.connected;
-  rq.decompose.separability = &separable;
-  rq.interrupt = options.interrupt;
-  rq.progress = options.progress;
-  rq.units = fixed_groups(assembly);
-  ExpandResult e = expand(graph, *decomposer, rq);
+}  // namespace
+
+AssemblyAnalysis analyse_assembly(const Assembly& assembly, const AnalysisOptions& options) {
+  const auto t0 = Clock::now();
+  AssemblyAnalysis an;
+  ContactOptions co = options.contacts;
+  const auto phase = [&options](const char* name) {
+    return options.progress ? std::function<void(double)>(
+                                  [&options, name](double f) { options.progress(name, f); })
+                            : std::function<void(double)>();
+  };
+  co.progress = phase("contacts");
+  an.graph = complete_assembly(assembly, co);
+  for (int k : unused_thread_declarations(assembly, an.graph)) {
+    const ThreadDeclaration& th = assembly.threads[static_cast<std::size_t>(k)];
+    char point[96];
+    std::snprintf(point, sizeof point, "(%g, %g, %g)", th.point.x(), th.point.y(), th.point.z());
+    an.warnings.push_back(assembly.source + ": thread declaration " + std::to_string(k + 1) +
+                          " at " + point +
+                          " lies on no cylindrical contact between two parts; it is ignored");
+  }
+  co.progress = phase("interference");
+  an.interferences = find_interferences(assembly, co);
+  an.seconds = seconds_since(t0);
+  if (an.interferences.empty()) return an;
+  std::string list;
+  for (const Interference& i : an.interferences) {
+    if (!list.empty()) list += "; ";
+    list += "'" + assembly.parts[i.a].name + "' and '" + assembly.parts[i.b].name +
+            "' interpenetrate by about " + short_number(i.depth);
+  }
+  if (!options.allow_interference) {
+    throw Error(assembly.source, list + " (more than the tolerance " +
+                                     short_number(an.graph.tolerance) +
+                                     "); fix the model, or plan anyway with --allow-interference");
+  }
+  an.warnings.push_back(list + "; planning anyway (--allow-interference)");
+  return an;
+}
+
+PlanResult plan(PlanningContext& context, Decomposer& decomposer, SeparabilityTest& separability) {
+  const auto t0 = Clock::now();
+  if (&decomposer.context() != &context)
+    throw Error("plan: the decomposer was made for another planning context");
+  ExpandResult e = expand(decomposer, separability);
 
   PlanResult r;
   r.graph = std::move(e.graph);
@@ -64,30 +91,65 @@ PlanResult plan(const Assembly& assembly, const ConnectionGraph& graph,
   r.reason = std::move(e.reason);
   r.warnings = std::move(e.warnings);
   r.sequence = first_sequence(r.graph);
-  if (r.sequence.empty() && graph.part_count > 1 && r.status != ExpandStatus::interrupted) {
+  if (r.sequence.empty() && context.part_count() > 1 && r.status != ExpandStatus::interrupted) {
     r.status = ExpandStatus::no_sequence;
     // Name the smallest subassembly that cannot be taken apart at all: the user's first lead.
     const PartSet* smallest = nullptr;
     for (const PartSet& s : e.stuck)
       if (smallest == nullptr || s.size() < smallest->size()) smallest = &s;
-    if (smallest != nullptr) {
-      std::string names;
-      const std::vector<int> m = smallest->members();
-      for (std::size_t k = 0; k < m.size(); ++k) {
-        if (k > 0) names += k + 1 == m.size() ? " and " : ", ";
-        names += assembly.parts[static_cast<std::size_t>(m[k])].name;
-      }
-      r.reason = names + " cannot be taken apart: every split is locally fixed, or every " +
-                 "motion tried collides (motions: " + std::string(to_string(options.motions)) + ")";
+    if (smallest != nullptr && context.has_geometry()) {
+      r.reason = names_of(context.assembly(), *smallest) +
+                 " cannot be taken apart: every split is locally fixed, or every motion tried "
+                 "collides (motions: " +
+                 std::string(to_string(context.request().separable.motions)) + ")";
     } else {
       r.reason = "no feasible disassembly tree: some subassembly cannot be taken apart";
     }
   }
   r.stats.expand = e.stats;
-  r.stats.separable = separable.stats();
-  r.stats.sweeps = separable.sweeper().stats();
-  r.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.stats.separable = separability.stats();
+  r.stats.sweeps = context.sweep_stats();
+  r.stats.seconds = seconds_since(t0);
   return r;
+}
+
+PlanResult plan(PlanningContext& context) {
+  std::unique_ptr<Decomposer> decomposer = make_decomposer(context.request().method, context);
+  GeometricSeparability separability(context);
+  return plan(context, *decomposer, separability);
+}
+
+NodeDecomposition decompose_node(PlanningContext& context, const PartSet& node) {
+  const auto t0 = Clock::now();
+  std::unique_ptr<Decomposer> decomposer = make_decomposer(context.request().method, context);
+  GeometricSeparability separability(context);
+  NodeDecomposition out;
+  // decompose_all, with the candidate counts passed on as progress.
+  struct Sink final : PartitionSink {
+    Sink(const PlanRequest& rq, DecomposeResult& r) : request(rq), result(r) {}
+    bool feasible(FeasiblePartition&& p) override {
+      result.feasible.push_back(std::move(p));
+      return true;
+    }
+    void progress(std::uint64_t n) override {
+      if (request.progress) request.progress({0, 0, 0, n});
+    }
+    const PlanRequest& request;
+    DecomposeResult& result;
+  } sink(context.request(), out.result);
+  DecomposeOutcome o = decomposer->decompose(node, separability, sink);
+  out.result.interrupted = o.interrupted;
+  out.result.warnings = std::move(o.warnings);
+  out.result.stats = o.stats;
+  out.separable = separability.stats();
+  out.seconds = seconds_since(t0);
+  return out;
+}
+
+PlanResult plan(const Assembly& assembly, const ConnectionGraph& graph,
+                const PlanRequest& request) {
+  PlanningContext context(assembly, graph, request);
+  return plan(context);
 }
 
 namespace {

@@ -4,34 +4,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 
 #include "grasp/model/error.h"
 #include "grasp/motion/useful_directions.h"
+#include "grasp/plan/path_planner.h"
 
 namespace grasp {
-
-std::string_view to_string(MotionModel m) {
-  switch (m) {
-    case MotionModel::translations:
-      return "translations";
-    case MotionModel::hybrid:
-      return "hybrid";
-    case MotionModel::rigid:
-      return "rigid";
-  }
-  return "?";
-}
-
-MotionModel parse_motion_model(std::string_view name) {
-  if (name == "translations") return MotionModel::translations;
-  if (name == "hybrid") return MotionModel::hybrid;
-  if (name == "rigid") return MotionModel::rigid;
-  throw Error("unknown motion model '" + std::string(name) +
-              "' (choose translations, hybrid or rigid)");
-}
 
 namespace {
 
@@ -73,37 +55,80 @@ std::string names_of(const Assembly& a, const PartSet& s) {
 
 }  // namespace
 
+GeometricSeparability::GeometricSeparability(PlanningContext& context) : context_(&context) {
+  const Assembly& a = context.assembly();  // throws without geometry
+  for (const Part& p : a.parts) volume_.push_back(std::abs(p.mesh.volume()));
+}
+
 GeometricSeparability::GeometricSeparability(const Assembly& assembly, const ConnectionGraph& graph,
-                                             SeparableOptions options)
-    : assembly_(&assembly),
-      graph_(&graph),
-      options_(std::move(options)),
-      sweeper_(assembly,
-               SweepOptions{options_.tolerance > 0.0 ? options_.tolerance : graph.tolerance}) {
-  const int n = static_cast<int>(assembly.parts.size());
-  if (graph.part_count != n)
-    throw Error(assembly.source, "SEPARABLE: the connection graph is of another assembly");
-  options_.freedom.cache = &cones_;
+                                             PlanRequest request)
+    : own_context_(std::make_unique<PlanningContext>(assembly, graph, std::move(request))),
+      context_(own_context_.get()) {
   for (const Part& p : assembly.parts) volume_.push_back(std::abs(p.mesh.volume()));
-  neighbours_.assign(static_cast<std::size_t>(n), PartSet(n));
-  for (const Link& l : graph.links) {
-    neighbours_[static_cast<std::size_t>(l.a)].insert(l.b);
-    neighbours_[static_cast<std::size_t>(l.b)].insert(l.a);
+}
+
+GeometricSeparability::~GeometricSeparability() = default;
+
+void GeometricSeparability::extra_stats(SeparableStats& s) const {
+  s = stats_;
+  s.exact_cones = context_->cones().misses();
+  s.exact_cone_hits = context_->cones().hits();
+}
+
+std::optional<Separation> GeometricSeparability::fixed_pair_stage(const PartSet& first,
+                                                                  const PartSet& second) const {
+  // Declared fixed pairs (glued, press-fit, welded) are never separated: App. A.1's "fixed"
+  // relations, honoured before any geometry.
+  const Assembly& a = context_->assembly();
+  for (const FixedPair& f : a.fixed) {
+    if ((first.contains(f.a) && second.contains(f.b)) ||
+        (first.contains(f.b) && second.contains(f.a))) {
+      return Separation::no("'" + a.parts[f.a].name + "' and '" + a.parts[f.b].name +
+                                "' are declared " + std::string(to_string(f.kind)),
+                            SeparationStage::fixed_pair);
+    }
   }
+  return std::nullopt;
+}
+
+std::optional<Separation> GeometricSeparability::constrained_stage(const PartSet& first,
+                                                                   const PartSet& second) const {
+  for (const auto& [c1, c2] : constrained_) {
+    if ((c1.is_subset_of(first) && c2.is_subset_of(second)) ||
+        (c1.is_subset_of(second) && c2.is_subset_of(first))) {
+      return Separation::no("constrained by an earlier path-planner answer",
+                            SeparationStage::constrained);
+    }
+  }
+  return std::nullopt;
+}
+
+MovingSide GeometricSeparability::moving_side(const PartSet& first, const PartSet& second) const {
+  // The side holding the largest part stays put.
+  int largest = -1;
+  for (int i : first.members())
+    if (largest < 0 || volume_[i] > volume_[largest]) largest = i;
+  for (int i : second.members())
+    if (largest < 0 || volume_[i] > volume_[largest] ||
+        (volume_[i] == volume_[largest] && i < largest))
+      largest = i;
+  return first.contains(largest) ? MovingSide::second : MovingSide::first;
 }
 
 std::vector<Motion> GeometricSeparability::useful_motions(const PartSet& moving,
                                                           const PartSet& still) {
-  const ConnectionGraph& g = *graph_;
-  const FreedomOptions& fo = options_.freedom;
+  PlanningContext& ctx = *context_;
+  const ConnectionGraph& g = ctx.graph();
+  const FreedomOptions& fo = ctx.freedom();
+  const MotionModel model = ctx.request().separable.motions;
   const double cos_tol = std::cos(fo.angular_tolerance);
-  const double tol = sweeper_.tolerance();
+  const double tol = ctx.tolerance();
   // The contacts (hence the cones) depend on the still side only through the moving side's
   // neighbours in it; the symmetry filter of the rigid model needs the whole still side.
   PartSet touching(moving.universe());
-  for (int i : moving.members()) touching |= neighbours_[static_cast<std::size_t>(i)];
+  for (int i : moving.members()) touching |= ctx.neighbours(i);
   touching &= still;
-  const bool rigid = options_.motions == MotionModel::rigid;
+  const bool rigid = model == MotionModel::rigid;
   auto key = std::make_pair(moving, rigid ? still : touching);
   if (auto it = freedom_cache_.find(key); it != freedom_cache_.end()) return it->second;
 
@@ -115,18 +140,14 @@ std::vector<Motion> GeometricSeparability::useful_motions(const PartSet& moving,
     for (const Vec3& d : useful_directions(g, moving, touching, cone, fo))
       add_unique(motions, Motion::translation(d), cos_tol, tol);
   }
-  if (options_.motions != MotionModel::translations) {
+  if (model != MotionModel::translations) {
     const std::vector<BoundaryContact> contacts = boundary_contacts(g, moving, touching);
     // Hybrid: the 6-D computation only where a threaded contact makes it the small special case
     // of §3.3.3 (its screws); rigid: always, special cases first.
     if (rigid || has_axial_contact(contacts, /*threads_only=*/true)) {
       const TwistCone f = twist_freedom(g, moving, touching, fo);
-      if (rigid && symmetries_.empty()) {
-        for (const Part& p : assembly_->parts)
-          symmetries_.push_back(part_symmetry(p, g.tolerance, fo.angular_tolerance));
-      }
       const std::vector<PartSymmetry> syms =
-          rigid ? motion_symmetries(symmetries_, g, moving, still, fo)
+          rigid ? motion_symmetries(ctx.part_symmetries(), g, moving, still, fo)
                 : std::vector<PartSymmetry>{};
       for (const Twist& t : useful_twists(f, syms, tol, fo.angular_tolerance)) {
         const Motion m = Motion::from_twist(t, tol);
@@ -137,98 +158,103 @@ std::vector<Motion> GeometricSeparability::useful_motions(const PartSet& moving,
     }
   }
   stats_.freedom_seconds += seconds_since(t0);
-  stats_.exact_cones = cones_.misses();
-  stats_.exact_cone_hits = cones_.hits();
   freedom_cache_.emplace(std::move(key), motions);
   return motions;
 }
 
-Separation GeometricSeparability::test(const PartSet& first, const PartSet& second) {
-  ++stats_.calls;
-  const int n = static_cast<int>(assembly_->parts.size());
-  if (first.universe() != n || second.universe() != n)
-    throw Error(assembly_->source, "SEPARABLE: part set of another assembly");
-  PartSet both = first;
-  both &= second;
-  if (first.empty() || second.empty() || !both.empty())
-    throw Error(assembly_->source, "SEPARABLE: the two sides must be non-empty and disjoint");
+std::optional<Motion> GeometricSeparability::rotation_exit_stage(const PartSet& moving,
+                                                                 const PartSet& still,
+                                                                 const Motion& rotation) {
+  return context_->sweeper().rotation_exit(moving, still, rotation);
+}
 
-  // Declared fixed pairs (glued, press-fit, welded) are never separated: App. A.1's "fixed"
-  // relations, honoured before any geometry.
-  for (const FixedPair& f : assembly_->fixed) {
-    if ((first.contains(f.a) && second.contains(f.b)) ||
-        (first.contains(f.b) && second.contains(f.a))) {
-      ++stats_.fixed_pruned;
-      return Separation::no("'" + assembly_->parts[f.a].name + "' and '" +
-                            assembly_->parts[f.b].name + "' are declared " +
-                            (f.kind.empty() ? std::string("fixed") : f.kind));
-    }
-  }
-  for (const auto& [c1, c2] : constrained_) {
-    if ((c1.is_subset_of(first) && c2.is_subset_of(second)) ||
-        (c1.is_subset_of(second) && c2.is_subset_of(first))) {
-      ++stats_.constrained_pruned;
-      return Separation::no("constrained by an earlier path-planner answer");
-    }
-  }
-
-  // The side holding the largest part stays put.
-  int largest = -1;
-  for (int i : first.members())
-    if (largest < 0 || volume_[i] > volume_[largest]) largest = i;
-  for (int i : second.members())
-    if (volume_[i] > volume_[largest] || (volume_[i] == volume_[largest] && i < largest))
-      largest = i;
-  const bool first_moves = !first.contains(largest);
-  const PartSet& moving = first_moves ? first : second;
-  const PartSet& still = first_moves ? second : first;
-  const MovingSide side = first_moves ? MovingSide::first : MovingSide::second;
-
-  const std::vector<Motion> motions = useful_motions(moving, still);
-  if (motions.empty()) {
-    ++stats_.locally_fixed;
-    return Separation::no("locally fixed");
-  }
+std::optional<Separation> GeometricSeparability::sweep_stage(const PartSet& moving,
+                                                             const PartSet& still, MovingSide side,
+                                                             const std::vector<Motion>& motions,
+                                                             std::vector<MotionTrial>& trials) {
+  Sweeper& sweeper = context_->sweeper();
   const auto t0 = Clock::now();
+  std::optional<Separation> found;
   for (const Motion& m : motions) {
     ++stats_.motions_swept;
-    if (!sweeper_.valid_motion(moving, still, m).free()) continue;
+    SweepResult r = sweeper.valid_motion(moving, still, m);
+    const bool free = r.free();
+    trials.push_back({m, std::move(r.blocking)});
+    if (!free) continue;
     if (m.type == MotionType::rotation) {
-      if (std::optional<Motion> exit = sweeper_.rotation_exit(moving, still, m)) {
-        stats_.sweep_seconds += seconds_since(t0);
-        return Separation::yes(*exit, side, "rotation, then a translation");
+      if (std::optional<Motion> exit = rotation_exit_stage(moving, still, m)) {
+        found = Separation::yes(*exit, side, "rotation, then a translation",
+                                SeparationStage::rotation_exit);
+        break;
       }
       continue;
     }
-    stats_.sweep_seconds += seconds_since(t0);
-    return Separation::yes(m, side, "free " + std::string(to_string(m.type)));
+    found =
+        Separation::yes(m, side, "free " + std::string(to_string(m.type)), SeparationStage::sweep);
+    break;
   }
   stats_.sweep_seconds += seconds_since(t0);
+  return found;
+}
 
-  if (options_.path_planner == nullptr)
-    return Separation::no("locally free, every useful motion collides; path planning off");
+Separation GeometricSeparability::path_stage(const PartSet& first, const PartSet& second) {
+  PathPlanner* planner = context_->path_planner();
+  if (planner == nullptr)
+    return Separation::no("locally free, every useful motion collides; path planning off",
+                          SeparationStage::path_planner);
+  const Assembly& a = context_->assembly();
   const auto t1 = Clock::now();
   ++stats_.path_queries;
-  PathQuery q{first, second, options_.path_time_limit, options_.interrupt};
-  const PathResult r = options_.path_planner->query(q);
+  PathQuery q{first, second, context_->request().separable.path_time_limit, context_->interrupt()};
+  const PathResult r = planner->query(q);
   stats_.path_seconds += seconds_since(t1);
+  constexpr SeparationStage kStage = SeparationStage::path_planner;
   switch (r.answer) {
     case PathAnswer::movable:
     case PathAnswer::path:
       return Separation::yes(r.motion, r.moving,
-                             "path planner: " + std::string(to_string(r.answer)));
+                             "path planner: " + std::string(to_string(r.answer)), kStage);
     case PathAnswer::constrained:
       constrained_.emplace_back(r.constrained_first, r.constrained_second);
-      return Separation::no("path planner: constrained by {" +
-                            names_of(*assembly_, r.constrained_first) + "} and {" +
-                            names_of(*assembly_, r.constrained_second) + "}");
+      return Separation::no("path planner: constrained by {" + names_of(a, r.constrained_first) +
+                                "} and {" + names_of(a, r.constrained_second) + "}",
+                            kStage);
     case PathAnswer::not_movable:
-      return Separation::no("path planner: not movable");
+      return Separation::no("path planner: not movable", kStage);
     case PathAnswer::not_known:
       break;
   }
-  return Separation::no("path planner: not known" +
-                        (r.reason.empty() ? "" : " (" + r.reason + ")"));
+  return Separation::no("path planner: not known" + (r.reason.empty() ? "" : " (" + r.reason + ")"),
+                        kStage);
+}
+
+Separation GeometricSeparability::decide(const PartSet& first, const PartSet& second) {
+  const Assembly& a = context_->assembly();
+  const int n = static_cast<int>(a.parts.size());
+  if (first.universe() != n || second.universe() != n)
+    throw Error(a.source, "SEPARABLE: part set of another assembly");
+  PartSet both = first;
+  both &= second;
+  if (first.empty() || second.empty() || !both.empty())
+    throw Error(a.source, "SEPARABLE: the two sides must be non-empty and disjoint");
+
+  if (std::optional<Separation> s = fixed_pair_stage(first, second)) return std::move(*s);
+  if (std::optional<Separation> s = constrained_stage(first, second)) return std::move(*s);
+  const MovingSide side = moving_side(first, second);
+  const PartSet& moving = side == MovingSide::first ? first : second;
+  const PartSet& still = side == MovingSide::first ? second : first;
+  const std::vector<Motion> motions = useful_motions(moving, still);
+  if (motions.empty()) {
+    Separation s = Separation::no("locally fixed", SeparationStage::local_freedom);
+    s.moving = side;
+    return s;
+  }
+  std::vector<MotionTrial> trials;
+  std::optional<Separation> swept = sweep_stage(moving, still, side, motions, trials);
+  Separation s = swept ? std::move(*swept) : path_stage(first, second);
+  if (!s.separable) s.moving = side;
+  s.trials = std::move(trials);
+  return s;
 }
 
 }  // namespace grasp

@@ -143,7 +143,7 @@ ordered_json plan_json(const Assembly& assembly, const PlanResult& r,
   ordered_json parts = ordered_json::array();
   for (const Part& p : assembly.parts) parts.push_back(p.name);
   j["parts"] = std::move(parts);
-  j["method"] = context.method;
+  j["method"] = std::string(to_string(context.method));
   j["motions"] = std::string(to_string(context.motions));
   ordered_json nodes = ordered_json::array();
   for (int i = 0; i < r.graph.node_count(); ++i) nodes.push_back(indices(r.graph.node(i)));

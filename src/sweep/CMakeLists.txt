@@ -4,5 +4,5 @@ add_library(grasp_sweep
   twist_sweep.cpp
 )
 add_library(grasp::sweep ALIAS grasp_sweep)
-target_link_libraries(grasp_sweep PUBLIC grasp::motion PRIVATE grasp_warnings)
+target_link_libraries(grasp_sweep PUBLIC grasp::model PRIVATE grasp_warnings)
 target_include_directories(grasp_sweep PRIVATE ${PROJECT_SOURCE_DIR}/src)

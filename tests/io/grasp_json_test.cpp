@@ -21,7 +21,9 @@ namespace fs = std::filesystem;
 constexpr double kPi = std::numbers::pi;
 
 fs::path data(const std::string& name) { return fs::path(GRASP_DATA_DIR) / "assemblies" / name; }
-fs::path json_data(const std::string& name) { return fs::path(GRASP_TEST_DATA_DIR) / "json" / name; }
+fs::path json_data(const std::string& name) {
+  return fs::path(GRASP_TEST_DATA_DIR) / "json" / name;
+}
 
 const Part& part(const Assembly& a, const std::string& name) {
   const int i = a.find_part(name);
@@ -29,7 +31,8 @@ const Part& part(const Assembly& a, const std::string& name) {
   return a.parts.at(static_cast<std::size_t>(std::max(i, 0)));
 }
 
-void expect_box(const Box3& b, const Vec3& lo, const Vec3& hi, double tol, const std::string& what) {
+void expect_box(const Box3& b, const Vec3& lo, const Vec3& hi, double tol,
+                const std::string& what) {
   for (int k = 0; k < 3; ++k) {
     EXPECT_NEAR(b.lo[k], lo[k], tol) << what << " lo[" << k << "]";
     EXPECT_NEAR(b.hi[k], hi[k], tol) << what << " hi[" << k << "]";
@@ -71,7 +74,8 @@ void check_part(const Part& p) {
       if (const auto* pl = std::get_if<PlanarSurface>(&f.surface)) {
         EXPECT_NEAR(pl->normal.norm(), 1.0, 1e-12);
         EXPECT_GT(n.dot(pl->normal), 1.0 - 1e-9);
-        for (int k = 0; k < 3; ++k) EXPECT_NEAR(pl->normal.dot(p.mesh.corner(t, k) - pl->origin), 0.0, eps);
+        for (int k = 0; k < 3; ++k)
+          EXPECT_NEAR(pl->normal.dot(p.mesh.corner(t, k) - pl->origin), 0.0, eps);
       } else if (const auto* cy = std::get_if<CylindricalSurface>(&f.surface)) {
         for (int k = 0; k < 3; ++k) {
           const Vec3 d = p.mesh.corner(t, k) - cy->axis_point;
@@ -113,7 +117,9 @@ double loops_area(const PlanarSurface& s) {
 
 class SimpleModel : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { result_ = new LoadResult(load_assembly(data("simple.grasp.json"))); }
+  static void SetUpTestSuite() {
+    result_ = new LoadResult(load_assembly(data("simple.grasp.json")));
+  }
   static void TearDownTestSuite() {
     delete result_;
     result_ = nullptr;
@@ -225,7 +231,9 @@ TEST_F(SimpleModel, PegIsAConvexCylinder) {
 
 class CrateModel : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { result_ = new LoadResult(load_assembly(data("crate.grasp.json"))); }
+  static void SetUpTestSuite() {
+    result_ = new LoadResult(load_assembly(data("crate.grasp.json")));
+  }
   static void TearDownTestSuite() {
     delete result_;
     result_ = nullptr;
@@ -246,7 +254,8 @@ TEST_F(CrateModel, NamesPosesDeclarations) {
   for (const ThreadDeclaration& t : assembly().threads) {
     EXPECT_DOUBLE_EQ(t.pitch, 1.0);
     // On a shank (radius 3 about the line y = 15 or 45, z = 5), inside the floor (x in [0, 25]).
-    EXPECT_NEAR(std::hypot(t.point.y() - (t.point.y() < 30 ? 15 : 45), t.point.z() - 5), 3.0, 1e-12);
+    EXPECT_NEAR(std::hypot(t.point.y() - (t.point.y() < 30 ? 15 : 45), t.point.z() - 5), 3.0,
+                1e-12);
     EXPECT_GT(t.point.x(), 0.0);
     EXPECT_LT(t.point.x(), 25.0);
   }
@@ -431,7 +440,7 @@ TEST(GraspJson, PrimitivesExtrusionAndIntersection) {
   ASSERT_EQ(a.fixed.size(), 1u);
   EXPECT_EQ(a.fixed[0].a, a.find_part("ball"));
   EXPECT_EQ(a.fixed[0].b, a.find_part("cone"));
-  EXPECT_EQ(a.fixed[0].kind, "press-fit");
+  EXPECT_EQ(a.fixed[0].kind, FixedKind::press_fit);
   ASSERT_EQ(a.threads.size(), 1u);
   EXPECT_EQ(a.threads[0].hand, Hand::left);
 }
@@ -486,7 +495,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "part 'peg': unknown primitive 'cilinder' (expected box, cylinder, cone, sphere, "
                 "extrusion, union, difference, intersection) at /parts/1/shape"},
         BadCase{"missing_field.grasp.json", "part 'peg': missing field 'height' at /parts/0/shape"},
-        BadCase{"duplicate.grasp.json", "part 'a': duplicate part name (also part 0) at /parts/1/name"},
+        BadCase{"duplicate.grasp.json",
+                "part 'a': duplicate part name (also part 0) at /parts/1/name"},
         BadCase{"string_number.grasp.json",
                 "part 'a': expected a number, got string at /parts/0/shape/size/1"},
         BadCase{"unknown_fixed.grasp.json", "fixed pair 0: unknown part 'c' at /fixed/0/parts/1"},

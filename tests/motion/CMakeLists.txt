@@ -1,6 +1,5 @@
 grasp_test(grasp_motion_tests
-  motion_test.cpp
-  twist_test.cpp
+  exact_cone_test.cpp
   translation_cone_test.cpp
   twist_cone_test.cpp
   useful_directions_test.cpp

@@ -7,5 +7,6 @@ grasp_test(grasp_plan_tests
   geometric_plan_test.cpp
   soundness_test.cpp
   products_test.cpp
+  fixtures_test.cpp
 )
 target_link_libraries(grasp_plan_tests PRIVATE grasp::plan)

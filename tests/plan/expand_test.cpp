@@ -16,11 +16,11 @@ namespace grasp::plan_test {
 namespace {
 
 ExpandResult run(const ConnectionGraph& g, SeparabilityTest& sep, GraphMode mode) {
-  GenerateTestDecomposer d;
-  ExpandRequest rq;
-  rq.mode = mode;
-  rq.decompose.separability = &sep;
-  return expand(g, d, rq);
+  PlanRequest rq;
+  rq.graph = mode;
+  PlanningContext ctx(g, rq);
+  GenerateTestDecomposer d(ctx);
+  return expand(d, sep);
 }
 
 // Board = part 0 with N chips, no two chips touching; separable iff one side is a single chip
@@ -33,8 +33,10 @@ ExpandResult run(const ConnectionGraph& g, SeparabilityTest& sep, GraphMode mode
 TEST(Expand, BoardWithChips) {
   FunctionSeparability sep([](const PartSet& a, const PartSet& b) {
     const bool a_chip = a.size() == 1 && !a.contains(0), b_chip = b.size() == 1 && !b.contains(0);
-    if (a_chip && b.contains(0)) return Separation::yes(Motion::translation({0, 0, 1}), MovingSide::first);
-    if (b_chip && a.contains(0)) return Separation::yes(Motion::translation({0, 0, 1}), MovingSide::second);
+    if (a_chip && b.contains(0))
+      return Separation::yes(Motion::translation({0, 0, 1}), MovingSide::first);
+    if (b_chip && a.contains(0))
+      return Separation::yes(Motion::translation({0, 0, 1}), MovingSide::second);
     return Separation::no("not a chip off the board");
   });
   long factorial = 2;  // 2!
@@ -164,29 +166,83 @@ TEST(Expand, OneModeBacktracksAndReportsNoSequence) {
 
 TEST(Expand, ProgressAndCancel) {
   FunctionSeparability sep = everything();
-  GenerateTestDecomposer d;
-  ExpandRequest rq;
-  rq.decompose.separability = &sep;
+  const ConnectionGraph g = chain(6);
+  PlanRequest rq;
   int calls = 0, last = 0;
-  rq.progress = [&](const ExpandProgress& p) {
+  rq.progress = [&](const PlanProgress& p) {
     ++calls;
     EXPECT_EQ(p.nodes_expanded, last + 1);
     last = p.nodes_expanded;
   };
-  const ExpandResult r = expand(chain(6), d, rq);
+  PlanningContext ctx(g, rq);
+  GenerateTestDecomposer d(ctx);
+  const ExpandResult r = expand(d, sep);
   EXPECT_EQ(calls, r.stats.nodes_expanded);
   EXPECT_EQ(r.stats.nodes_expanded, 15);  // the 6·7/2 − 6 intervals of two or more parts
-  EXPECT_EQ(r.stats.candidates, 35u);     // an interval of k parts has k − 1 splits: Σ (k−1)(7−k)
+  EXPECT_EQ(r.stats.candidates, 35u);  // an interval of k parts has k − 1 splits: Σ (k−1)(7−k)
   std::atomic<bool> stop{false};
   rq.interrupt.cancel = &stop;
-  rq.progress = [&](const ExpandProgress& p) {
+  rq.progress = [&](const PlanProgress& p) {
     if (p.nodes_expanded == 3) stop = true;
   };
-  const ExpandResult c = expand(chain(6), d, rq);
+  PlanningContext stopping(g, rq);
+  GenerateTestDecomposer d2(stopping);
+  const ExpandResult c = expand(d2, sep);
   EXPECT_EQ(c.status, ExpandStatus::interrupted);
   EXPECT_EQ(c.stats.nodes_expanded, 3);
-  rq.decompose.separability = nullptr;
-  EXPECT_THROW((void)expand(chain(3), d, rq), Error);
+  const ConnectionGraph empty = graph_of(0, {});
+  PlanningContext none(empty);
+  GenerateTestDecomposer d3(none);
+  EXPECT_THROW((void)expand(d3, sep), Error);
+  // A method that cannot honour --no-connected is refused up front.
+  struct ConnectedOnly final : Decomposer {
+    using Decomposer::Decomposer;
+    [[nodiscard]] std::string_view name() const override { return "connected-only"; }
+    [[nodiscard]] DecomposerSpecs specs() const override { return {false}; }
+    DecomposeOutcome decompose(const PartSet&, SeparabilityTest&, PartitionSink&) override {
+      return {};
+    }
+  };
+  PlanRequest unconnected;
+  unconnected.decompose.connected = false;
+  PlanningContext uc(g, unconnected);
+  ConnectedOnly d4(uc);
+  EXPECT_THROW((void)expand(d4, sep), Error);
+}
+
+// `--graph one` takes partitionings lazily. On the board of N chips (the mock of BoardWithChips)
+// CONN-PARTITIONINGS offers {chip 1} first at the root (the lowest part, the board, stays on
+// the second side; chip 1 is the first pivot), it is feasible and both children complete (a
+// single chip, and the board with chips 2…N, where the same holds), so each of the N nodes with
+// chips costs exactly one SEPARABLE call: N calls, where decomposing every node completely would
+// cost N + (N−1) + … + 1 = N(N+1)/2. The tree removes chip 1, then chip 2, and so on.
+TEST(Expand, OneTreeOnTheBoardIsLinear) {
+  for (int n : {3, 10, 50, 200}) {
+    int calls = 0;
+    FunctionSeparability sep([&calls](const PartSet& a, const PartSet& b) {
+      ++calls;
+      const bool a_chip = a.size() == 1 && !a.contains(0);
+      const bool b_chip = b.size() == 1 && !b.contains(0);
+      if (a_chip && b.contains(0))
+        return Separation::yes(Motion::translation({0, 0, 1}), MovingSide::first);
+      if (b_chip && a.contains(0))
+        return Separation::yes(Motion::translation({0, 0, 1}), MovingSide::second);
+      return Separation::no("not a chip off the board");
+    });
+    const ExpandResult r = run(star(n), sep, GraphMode::one);
+    EXPECT_EQ(r.status, ExpandStatus::complete);
+    EXPECT_EQ(calls, n) << n;
+    EXPECT_EQ(r.stats.candidates, static_cast<std::uint64_t>(n));
+    EXPECT_EQ(r.graph.arc_count(), n);
+    EXPECT_EQ(r.graph.node_count(), 2 * n + 1);  // the board with 0…N chips, and N chips
+    for (int a = 0; a < r.graph.arc_count(); ++a) {
+      const AndArc& arc = r.graph.arc(a);
+      const PartSet& chip = r.graph.node(arc.moving);
+      ASSERT_EQ(chip.size(), 1);
+      // The arc of the node holding chips k…N removes chip k.
+      EXPECT_EQ(chip.members().front(), r.graph.node(arc.parent).members()[1]);
+    }
+  }
 }
 
 // The crate of thesis §1.2 (fig. 1.1). Its assembly sequence: cargo into the box from the
@@ -194,7 +250,8 @@ TEST(Expand, ProgressAndCancel) {
 // mock: a screw alone unscrews (twist along −x); the lid lifts (+z) only when no screw is left
 // in the subassembly; the cargo leaves (−x) only when the lid is gone; nothing else separates.
 TEST(Expand, CrateFollowsTheThesisSequence) {
-  const Assembly a = load_assembly(std::string(GRASP_DATA_DIR) + "/assemblies/crate.grasp.json").assembly;
+  const Assembly a =
+      load_assembly(std::string(GRASP_DATA_DIR) + "/assemblies/crate.grasp.json").assembly;
   const ConnectionGraph g = complete_assembly(a);
   const int box = a.find_part("box"), cargo = a.find_part("cargo"), lid = a.find_part("lid"),
             s1 = a.find_part("screw1"), s2 = a.find_part("screw2");
@@ -219,10 +276,9 @@ TEST(Expand, CrateFollowsTheThesisSequence) {
   // screws, the cargo only the box. A side without the box is connected: {cargo}, {lid},
   // {screw1}, {screw2}, {lid, screw1}, {lid, screw2}, {lid, screw1, screw2}; the other side
   // keeps the box and so is connected too: 7 candidates, of which the two screws separate.
-  GenerateTestDecomposer d;
-  DecomposeRequest dr;
-  dr.separability = &sep;
-  const DecomposeResult root = d.decompose(g, PartSet::all(a.parts.size()), dr);
+  PlanningContext ctx(g);
+  GenerateTestDecomposer d(ctx);
+  const DecomposeResult root = d.decompose_all(PartSet::all(a.parts.size()), sep);
   EXPECT_EQ(root.stats.candidates, 7u);
   std::set<Mask> moving;
   for (const FeasiblePartition& f : root.feasible) moving.insert(mask_of(f.moving));

@@ -15,6 +15,7 @@
 #include "grasp/contact/connection_graph.h"
 #include "grasp/io/load.h"
 #include "grasp/plan/decomposer.h"
+#include "grasp/plan/path_planner.h"
 #include "grasp/plan/planner.h"
 #include "grasp/plan/separable.h"
 #include "support/products.h"
@@ -122,8 +123,8 @@ TEST(GeometricPlan, CrateGraphIsTheOneDerivedByHand) {
 TEST(GeometricPlan, SimpleNeedsTheScrewMotion) {
   const Assembly a = load("simple.grasp.json");
   const ConnectionGraph g = complete_assembly(a);
-  PlanOptions o;
-  o.motions = MotionModel::hybrid;
+  PlanRequest o;
+  o.separable.motions = MotionModel::hybrid;
   const PlanResult hybrid = plan(a, g, o);
   ASSERT_EQ(hybrid.sequence.size(), 2U);
   bool screwed = false;
@@ -131,12 +132,13 @@ TEST(GeometricPlan, SimpleNeedsTheScrewMotion) {
     if (names_of(a, op.moving) != "peg") continue;
     screwed = true;
     ASSERT_EQ(op.motion.type, MotionType::twist);
-    EXPECT_TRUE(op.motion.axis.isApprox(Vec3::UnitX()));  // out of the hole, open on block2's +x face
+    EXPECT_TRUE(
+        op.motion.axis.isApprox(Vec3::UnitX()));  // out of the hole, open on block2's +x face
     EXPECT_NEAR(std::abs(op.motion.pitch), 0.2, 1e-12);
   }
   EXPECT_TRUE(screwed);
 
-  o.motions = MotionModel::translations;
+  o.separable.motions = MotionModel::translations;
   const PlanResult translations = plan(a, g, o);
   EXPECT_TRUE(translations.sequence.empty());
   EXPECT_EQ(translations.status, ExpandStatus::no_sequence);
@@ -195,12 +197,11 @@ TEST_P(Sandwich, RootHasExactlyTwoOfExponentiallyManyCandidates) {
   const int n = GetParam();
   const Assembly a = load_voxels(test::sandwich_voxels(n), "sandwich" + std::to_string(n));
   const ConnectionGraph g = complete_assembly(a);
-  GeometricSeparability sep(a, g);
-  GenerateTestDecomposer d;
-  DecomposeRequest rq;
-  rq.separability = &sep;
+  PlanningContext ctx(a, g);
+  GeometricSeparability sep(ctx);
+  GenerateTestDecomposer d(ctx);
   const PartSet whole = PartSet::all(n + 2);
-  const DecomposeResult r = d.decompose(g, whole, rq);
+  const DecomposeResult r = d.decompose_all(whole, sep);
   EXPECT_EQ(r.stats.candidates,
             (std::uint64_t{1} << n) + static_cast<std::uint64_t>(n * (n + 1) / 2));
   // Each feasible partition by its one-part side. The tray is the largest part, so it stays
@@ -237,10 +238,10 @@ TEST(GeometricPlan, SliderFreedOnlyByARotation) {
     }
     return nullptr;
   };
-  PlanOptions o;
-  o.motions = MotionModel::hybrid;
+  PlanRequest o;
+  o.separable.motions = MotionModel::hybrid;
   EXPECT_EQ(root_arc_for_slider(plan(a, g, o)), nullptr);
-  o.motions = MotionModel::rigid;
+  o.separable.motions = MotionModel::rigid;
   const PlanResult rigid = plan(a, g, o);
   const AndArc* arc = root_arc_for_slider(rigid);
   ASSERT_NE(arc, nullptr);
@@ -269,7 +270,7 @@ TEST(GeometricPlan, AnswersFileChangesTheGraphAsDeclared) {
     {"first": ["cargo"], "second": ["box", "lid", "screw1", "screw2"], "answer": "constrained",
      "constrained_first": ["cargo"], "constrained_second": ["screw1", "screw2"]}])";
   AnswersPathPlanner recorded(answers, "answers.json", names);
-  PlanOptions o;
+  PlanRequest o;
   o.path_planner = &recorded;
   const PlanResult r = plan(a, g, o);
   EXPECT_EQ(r.graph.node_count(), 11);
@@ -300,7 +301,7 @@ TEST(GeometricPlan, AnswersFileChangesTheGraphAsDeclared) {
 // 8 nodes, 5 arcs, still 2 trees (the screw orders).
 TEST(GeometricPlan, FixedPairsAreNeverSeparated) {
   Assembly a = load("crate.grasp.json");
-  a.fixed.push_back({a.find_part("box"), a.find_part("cargo"), "glued"});
+  a.fixed.push_back({a.find_part("box"), a.find_part("cargo"), FixedKind::glued});
   const ConnectionGraph g = complete_assembly(a);
   const PlanResult r = plan(a, g, {});
   for (int i = 0; i < r.graph.arc_count(); ++i) {
@@ -320,7 +321,7 @@ TEST(GeometricPlan, FixedPairsAreNeverSeparated) {
 TEST(GeometricPlan, GraphOneKeepsOnlyTheTree) {
   const Assembly a = load("crate.grasp.json");
   const ConnectionGraph g = complete_assembly(a);
-  PlanOptions o;
+  PlanRequest o;
   o.graph = GraphMode::one;
   const PlanResult r = plan(a, g, o);
   EXPECT_EQ(r.graph.arc_count(), 4);

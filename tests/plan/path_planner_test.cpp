@@ -29,14 +29,6 @@ PathQuery pq(const PartSet& first, const PartSet& second) {
   return q;
 }
 
-TEST(PathPlanner, OffSaysNotMovable) {
-  OffPathPlanner off;
-  const PathResult r = off.query(pq(named({"lid"}), named({"box"})));
-  EXPECT_EQ(r.answer, PathAnswer::not_movable);
-  EXPECT_FALSE(r.reason.empty());
-  EXPECT_THROW((void)off.query(pq(named({"lid"}), named({"lid", "box"}))), Error);
-}
-
 constexpr const char* kAnswers = R"([
   {"first": ["lid"], "second": ["box", "cargo"], "answer": "movable"},
   {"first": ["cargo"], "second": ["box"], "answer": "not movable"},
@@ -78,19 +70,23 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(PathPlanner, MalformedAnswersNameFileAndLine) {
-  EXPECT_EQ(error_of("[\n{\"first\": [\"lid\"],\n \"second\": }]").rfind("rec.json: line 3:", 0), 0u)
+  EXPECT_EQ(error_of("[\n{\"first\": [\"lid\"],\n \"second\": }]").rfind("rec.json: line 3:", 0),
+            0u)
       << error_of("[\n{\"first\": [\"lid\"],\n \"second\": }]");
-  const std::string unknown =
-      error_of("[\n  {\"first\": [\"lid\"], \"second\": [\"box\"], \"answer\": \"movable\"},\n"
-               "  {\"first\": [\"hat\"], \"second\": [\"box\"], \"answer\": \"movable\"}\n]");
+  const std::string unknown = error_of(
+      "[\n  {\"first\": [\"lid\"], \"second\": [\"box\"], \"answer\": \"movable\"},\n"
+      "  {\"first\": [\"hat\"], \"second\": [\"box\"], \"answer\": \"movable\"}\n]");
   EXPECT_EQ(unknown.rfind("rec.json: line 3: unknown part 'hat'", 0), 0u) << unknown;
-  EXPECT_NE(error_of(R"([{"first": ["lid"], "second": ["lid"], "answer": "movable"}])")
-                .find("disjoint"), std::string::npos);
+  EXPECT_NE(
+      error_of(R"([{"first": ["lid"], "second": ["lid"], "answer": "movable"}])").find("disjoint"),
+      std::string::npos);
   EXPECT_NE(error_of(R"([{"first": ["lid"], "second": ["box"], "answer": "maybe"}])")
-                .find("unknown answer"), std::string::npos);
+                .find("unknown answer"),
+            std::string::npos);
   EXPECT_NE(error_of(R"([{"first": ["lid"], "second": ["box"], "answer": "constrained",
                          "constrained_first": ["box"], "constrained_second": ["box"]}])")
-                .find("subsets"), std::string::npos);
+                .find("subsets"),
+            std::string::npos);
   EXPECT_NE(error_of(R"({"first": ["lid"]})").find("array"), std::string::npos);
   EXPECT_THROW(AnswersPathPlanner(std::filesystem::path("/nonexistent/a.json"), kNames), Error);
 }
@@ -158,7 +154,7 @@ TEST(PathPlanner, AskStopsAskingAtTheEndOfInput) {
 TEST(PathPlanner, ByName) {
   std::istringstream in;
   std::ostringstream out;
-  EXPECT_EQ(make_path_planner("off", kNames, in, out)->name(), "off");
+  EXPECT_EQ(make_path_planner("off", kNames, in, out), nullptr);  // off: no planner
   EXPECT_EQ(make_path_planner("ask", kNames, in, out)->name(), "ask");
   EXPECT_THROW((void)make_path_planner("answers=/nonexistent.json", kNames, in, out), Error);
   EXPECT_THROW((void)make_path_planner("ompl-later", kNames, in, out), Error);

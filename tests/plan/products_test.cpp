@@ -79,7 +79,7 @@ Assembly keep(const Assembly& a, const Names& names) {
 // CSG-fused "frame".
 void glue(Assembly& a, const Names& names) {
   for (std::size_t i = 1; i < names.size(); ++i)
-    a.fixed.push_back({a.find_part(names[0]), a.find_part(names[i]), "glued"});
+    a.fixed.push_back({a.find_part(names[0]), a.find_part(names[i]), FixedKind::glued});
 }
 
 struct Planned {
@@ -151,9 +151,9 @@ struct Planned {
 Planned plan_of(Assembly a, GraphMode mode = GraphMode::full,
                 MotionModel motions = MotionModel::hybrid) {
   const ConnectionGraph cg = complete_assembly(a);
-  PlanOptions o;
+  PlanRequest o;
   o.graph = mode;
-  o.motions = motions;
+  o.separable.motions = motions;
   PlanResult r = plan(a, cg, o);
   return {std::move(a), std::move(r)};
 }

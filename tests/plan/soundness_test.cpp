@@ -257,8 +257,8 @@ const std::set<std::string>& thesis_examples() {
 // Plans `a` from its connection graph with the default (hybrid) motions, which the thesis'
 // "simple" needs for its screw.
 PlanResult plan_example(const Assembly& a, GraphMode mode) {
-  PlanOptions o;
-  o.motions = MotionModel::hybrid;
+  PlanRequest o;
+  o.separable.motions = MotionModel::hybrid;
   o.graph = mode;
   return plan(a, complete_assembly(a), o);
 }

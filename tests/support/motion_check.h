@@ -6,7 +6,7 @@
 //   grasp::test::SeparationCheck c = grasp::test::check_separation(assembly, moving, still, m);
 //   EXPECT_TRUE(c.ok) << c.failure;   // which sample, which parts, which triangles
 //
-// Motion semantics are those of include/grasp/motion/motion.h, implemented here from the header's
+// Motion semantics are those of include/grasp/model/motion.h, implemented here from the header's
 // text alone: translation to infinity along the unit direction; twist = screw about
 // (axis_point, axis) advancing along +axis by |pitch| per full turn, turning right-handed about
 // +axis when pitch > 0 (left-handed when < 0); rotation = right-handed about +axis through
@@ -49,8 +49,8 @@
 #include <string>
 
 #include "grasp/model/assembly.h"
+#include "grasp/model/motion.h"
 #include "grasp/model/part_set.h"
-#include "grasp/motion/motion.h"
 
 namespace grasp::test {
 

@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "grasp/geom/mesh.h"
@@ -39,10 +40,17 @@ struct ThreadDeclaration {
   Hand hand = Hand::right;
 };
 
+// How two parts are joined so that they never come apart.
+enum class FixedKind { glued, press_fit, welded };
+// "glued", "press-fit", "welded" (the .grasp.json names).
+[[nodiscard]] std::string_view to_string(FixedKind kind);
+// The kind with that name; throws grasp::Error naming the choices otherwise.
+[[nodiscard]] FixedKind parse_fixed_kind(std::string_view name);
+
 // Two parts that are never separated (glued, press-fit, welded).
 struct FixedPair {
   int a = -1, b = -1;
-  std::string kind;  // "glued", "press-fit", ...
+  FixedKind kind = FixedKind::glued;
 };
 
 struct Assembly {

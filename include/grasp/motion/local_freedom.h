@@ -24,7 +24,7 @@
 #include "grasp/contact/symmetry.h"
 #include "grasp/model/assembly.h"
 #include "grasp/model/part_set.h"
-#include "grasp/motion/twist.h"
+#include "grasp/model/twist.h"
 
 namespace grasp {
 

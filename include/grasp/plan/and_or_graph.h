@@ -16,8 +16,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "grasp/model/motion.h"
 #include "grasp/model/part_set.h"
-#include "grasp/motion/motion.h"
 
 namespace grasp {
 

@@ -1,15 +1,22 @@
-// DECOMPOSE strategies (thesis §3.2.2, ch. 4, ch. 6) as plug-ins behind one interface, chosen
-// by name at run time (OMPL-style). Every implementation passes the conformance suite in
-// tests/plan/decomposer_conformance.h.
+// DECOMPOSE methods (thesis §3.2.2, ch. 4, ch. 6) as plug-ins behind one interface, made by
+// name for a planning run's context (OMPL-style). Every method passes the generic conformance
+// suite in tests/plan/decomposer_conformance.h.
 //
-//   auto d = grasp::make_decomposer("generate-test");
-//   grasp::DecomposeRequest rq;  rq.separability = &my_test;
-//   grasp::DecomposeResult r = d->decompose(graph, node, rq);
-//   for (const grasp::FeasiblePartition& f : r.feasible) use(f.moving, f.still, f.motion);
+//   grasp::PlanningContext ctx(assembly, graph, request);
+//   std::unique_ptr<grasp::Decomposer> d = grasp::make_decomposer("generate-test", ctx);
+//   grasp::GeometricSeparability sep(ctx);
+//   grasp::DecomposeResult all = d->decompose_all(node, sep);          // every feasible split
+//   // or lazily, stopping at the first one the caller likes:
+//   grasp::PartitionCallback first([](grasp::FeasiblePartition&& f) { keep(f); return false; });
+//   d->decompose(node, sep, first);
+//
+// A method streams the feasible partitionings of a node in its own documented, deterministic
+// order, and stops as soon as the sink asks: `--graph one` takes them lazily and does only the
+// work one AND-tree needs.
 //
 // "generate-test" is DECOMPOSE of fig. 3.8: generate the candidate partitionings
-// (CONN-PARTITIONINGS, or all of them when `connected` is false) and keep those the
-// SeparabilityTest accepts. Its cost is the number of candidates times one test.
+// (CONN-PARTITIONINGS in its order, or all of them when `connected` is false) and pass on those
+// the SeparabilityTest accepts. Its cost is the number of candidates examined times one test.
 #pragma once
 
 #include <cstdint>
@@ -17,63 +24,96 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
-#include "grasp/contact/connection_graph.h"
+#include "grasp/model/motion.h"
 #include "grasp/model/part_set.h"
-#include "grasp/plan/interrupt.h"
-#include "grasp/motion/motion.h"
+#include "grasp/plan/planning_context.h"
 #include "grasp/plan/separability.h"
 
 namespace grasp {
-
-struct DecomposeRequest {
-  // Only partitionings whose two sides are both connected in the connection graph (thesis
-  // §3.2.2; default). When false every partitioning is a candidate (`--no-connected`).
-  bool connected = true;
-  // Required: answers SEPARABLE for each candidate. Not owned.
-  SeparabilityTest* separability = nullptr;
-  // Checked between candidates; when triggered the result is marked interrupted.
-  Interrupt interrupt;
-  // Called every `progress_every` candidates with the number examined so far in this node
-  // (a node of a fastener-rich product can have hundreds of thousands). Optional.
-  std::function<void(std::uint64_t)> progress;
-  std::uint64_t progress_every = 4096;
-};
 
 struct FeasiblePartition {
   PartSet moving, still;  // disassembly: `moving` travels to infinity away from `still`
   Motion motion;
 };
 
+// Where a method streams its answers for one node.
+class PartitionSink {
+ public:
+  virtual ~PartitionSink() = default;
+  // A feasible partitioning; return false to stop the enumeration.
+  virtual bool feasible(FeasiblePartition&& partition) = 0;
+  // Every DecomposeOptions::progress_every candidates, with the count examined so far in this
+  // node (a node of a fastener-rich product can have hundreds of thousands).
+  virtual void progress(std::uint64_t /*candidates*/) {}
+};
+
+// A sink from a function object.
+class PartitionCallback final : public PartitionSink {
+ public:
+  explicit PartitionCallback(std::function<bool(FeasiblePartition&&)> f) : f_(std::move(f)) {}
+  bool feasible(FeasiblePartition&& p) override { return f_(std::move(p)); }
+
+ private:
+  std::function<bool(FeasiblePartition&&)> f_;
+};
+
 struct DecomposeStats {
   std::uint64_t candidates = 0;  // partitionings examined (SEPARABLE calls)
 };
 
-struct DecomposeResult {
-  std::vector<FeasiblePartition> feasible;  // in the order the candidates were generated
-  bool interrupted = false;                 // the deadline or cancel token stopped it
+// How one streamed DECOMPOSE ended.
+struct DecomposeOutcome {
+  bool interrupted = false;  // the run's deadline or cancel token stopped it
+  bool stopped = false;      // the sink asked to stop
   // Non-fatal notes, e.g. more than 2^20 candidates in the all-partitionings mode.
   std::vector<std::string> warnings;
   DecomposeStats stats;
 };
 
-// What a decomposer can do (OMPL's PlannerSpecs).
+// Every feasible partitioning of a node, collected.
+struct DecomposeResult {
+  std::vector<FeasiblePartition> feasible;  // in the method's order
+  bool interrupted = false;
+  std::vector<std::string> warnings;
+  DecomposeStats stats;
+};
+
+// What a method can do (OMPL's PlannerSpecs).
 struct DecomposerSpecs {
-  bool supports_unconnected = false;  // honours DecomposeRequest::connected == false
+  bool supports_unconnected = false;  // honours DecomposeOptions::connected == false
 };
 
 class Decomposer {
  public:
+  // `context` must outlive the decomposer.
+  explicit Decomposer(PlanningContext& context) : context_(&context) {}
   virtual ~Decomposer() = default;
+  Decomposer(const Decomposer&) = delete;
+  Decomposer& operator=(const Decomposer&) = delete;
+
   [[nodiscard]] virtual std::string_view name() const = 0;
   [[nodiscard]] virtual DecomposerSpecs specs() const = 0;
-  // The feasible partitionings of `node` (a part set over graph.part_count parts, at least one
-  // part), each unordered pair at most once. Throws grasp::Error on misuse (no separability
-  // test, bad node).
-  [[nodiscard]] virtual DecomposeResult decompose(const ConnectionGraph& graph,
-                                                  const PartSet& node,
-                                                  const DecomposeRequest& request) = 0;
+  // Streams the feasible partitionings of `node` (a part set over the context's parts, at
+  // least one part) to `sink`, each unordered pair at most once, in the method's order, until
+  // the sink returns false or the context's interrupt triggers. Options (connected, progress
+  // interval) come from the context's request. Throws grasp::Error on misuse (bad node, an
+  // unconnected request the method cannot honour).
+  virtual DecomposeOutcome decompose(const PartSet& node, SeparabilityTest& separability,
+                                     PartitionSink& sink) = 0;
+  // The whole stream, collected.
+  [[nodiscard]] DecomposeResult decompose_all(const PartSet& node, SeparabilityTest& separability);
+
+  [[nodiscard]] PlanningContext& context() const { return *context_; }
+
+ protected:
+  // Throws grasp::Error unless `node` is a non-empty set of the context's parts.
+  void check_node(const PartSet& node) const;
+
+ private:
+  PlanningContext* context_;
 };
 
 // Above this many candidates the all-partitionings mode adds a warning.
@@ -81,14 +121,19 @@ inline constexpr std::uint64_t kManyPartitionings = std::uint64_t{1} << 20;
 
 class GenerateTestDecomposer final : public Decomposer {
  public:
+  using Decomposer::Decomposer;
   [[nodiscard]] std::string_view name() const override { return "generate-test"; }
   [[nodiscard]] DecomposerSpecs specs() const override { return {true}; }
-  [[nodiscard]] DecomposeResult decompose(const ConnectionGraph& graph, const PartSet& node,
-                                          const DecomposeRequest& request) override;
+  DecomposeOutcome decompose(const PartSet& node, SeparabilityTest& separability,
+                             PartitionSink& sink) override;
 };
 
-// The decomposer with this name; throws grasp::Error naming the known ones otherwise.
-[[nodiscard]] std::unique_ptr<Decomposer> make_decomposer(std::string_view name);
+// The method's decomposer for `context`. The name form throws grasp::Error naming the known
+// methods for an unknown name.
+[[nodiscard]] std::unique_ptr<Decomposer> make_decomposer(Method method, PlanningContext& context);
+[[nodiscard]] std::unique_ptr<Decomposer> make_decomposer(std::string_view name,
+                                                          PlanningContext& context);
+// The names make_decomposer knows (method_names()).
 [[nodiscard]] std::vector<std::string> decomposer_names();
 
 }  // namespace grasp

@@ -2,12 +2,15 @@
 // separates it. Answers are values: Movable (a path not given), Path (a given path), Not
 // Movable, Constrained (S1' ⊆ S1 and S2' ⊆ S2 that no path separates), plus Not Known when the
 // planner has no answer (no recorded answer, time limit, cancelled, end of input).
-// Implementations, chosen by name: "off" (thesis: path planning turned off, nothing is
-// movable), "answers=FILE" (recorded answers), "ask" (a person is the path-planning expert).
+// Implementations, chosen by name: "answers=FILE" (recorded answers), "ask" (a person is the
+// path-planning expert). "off" (the thesis' path planning turned off: nothing is movable) is no
+// planner at all: make_path_planner returns null, and PlanRequest::path_planner = nullptr means
+// off — one form only.
 //
 //   grasp::AskPathPlanner person(std::cin, std::cerr, part_names);
 //   grasp::PathResult r = person.query({s1, s2});
-//   if (r.answer == grasp::PathAnswer::constrained) prune(r.constrained_first, r.constrained_second);
+//   if (r.answer == grasp::PathAnswer::constrained) prune(r.constrained_first,
+//   r.constrained_second);
 //
 // Answers file (JSON, parts by name; the pair is unordered, `path` moves `first`):
 //   [{"first": ["lid"], "second": ["box", "cargo"], "answer": "movable"},
@@ -27,9 +30,9 @@
 #include <utility>
 #include <vector>
 
+#include "grasp/model/motion.h"
 #include "grasp/model/part_set.h"
 #include "grasp/plan/interrupt.h"
-#include "grasp/motion/motion.h"
 #include "grasp/plan/separability.h"
 
 namespace grasp {
@@ -61,13 +64,6 @@ class PathPlanner {
   virtual ~PathPlanner() = default;
   [[nodiscard]] virtual std::string_view name() const = 0;
   [[nodiscard]] virtual PathResult query(const PathQuery& q) = 0;
-};
-
-// Path planning turned off: "the path planner simply indicates that no motion is feasible".
-class OffPathPlanner final : public PathPlanner {
- public:
-  [[nodiscard]] std::string_view name() const override { return "off"; }
-  [[nodiscard]] PathResult query(const PathQuery& q) override;
 };
 
 // Recorded answers. Throws grasp::Error naming the file and line for a file that cannot be read
@@ -109,7 +105,7 @@ class AskPathPlanner final : public PathPlanner {
   bool ended_ = false;
 };
 
-// "off", "ask" (standard input and error are the caller's to pass) or "answers=FILE".
+// "off" (null), "ask" (standard input and error are the caller's to pass) or "answers=FILE".
 [[nodiscard]] std::unique_ptr<PathPlanner> make_path_planner(std::string_view spec,
                                                              std::vector<std::string> part_names,
                                                              std::istream& in, std::ostream& out);

@@ -2,38 +2,60 @@
 // sequences out (thesis ch. 3: EXPAND over DECOMPOSE over SEPARABLE), with one disassembly
 // sequence picked from it and the statistics the thesis reports.
 //
-//   grasp::ConnectionGraph g = grasp::complete_assembly(assembly);
-//   grasp::PlanOptions o;  o.motions = grasp::MotionModel::hybrid;
-//   grasp::PlanResult r = grasp::plan(assembly, g, o);
+//   grasp::AssemblyAnalysis an = grasp::analyse_assembly(assembly, {});  // contacts, interference
+//   grasp::PlanRequest rq;  rq.separable.motions = grasp::MotionModel::hybrid;
+//   grasp::PlanResult r = grasp::plan(assembly, an.graph, rq);
 //   for (const grasp::Operation& op : r.sequence) use(op.moving, op.still, op.motion);
 //   r.graph.tree_count_string();
+//
+// The method and the separability test are plug-ins: plan(context, decomposer, separability)
+// runs EXPAND with any Decomposer and any SeparabilityTest (tests and benchmarks inject theirs);
+// the other forms build the request's method and GeometricSeparability.
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "grasp/contact/connection_graph.h"
+#include "grasp/contact/interference.h"
 #include "grasp/model/assembly.h"
 #include "grasp/plan/and_or_graph.h"
+#include "grasp/plan/decomposer.h"
 #include "grasp/plan/expand.h"
-#include "grasp/plan/path_planner.h"
-#include "grasp/plan/separable.h"
+#include "grasp/plan/plan_request.h"
+#include "grasp/plan/planning_context.h"
+#include "grasp/plan/separability.h"
 
 namespace grasp {
 
-struct PlanOptions {
-  std::string method = "generate-test";  // a name of decomposer_names()
-  MotionModel motions = MotionModel::hybrid;
-  bool connected = true;              // --connected (default) / --no-connected
-  GraphMode graph = GraphMode::full;  // --graph full|one
-  double tolerance = 0.0;             // sweep tolerance; 0: the graph's
-  FreedomOptions freedom;
-  PathPlanner* path_planner = nullptr;  // not owned; null: path planning off
-  Interrupt interrupt;
-  std::function<void(const ExpandProgress&)> progress;  // optional
+// ---- before planning: the model's contacts and its validity ----
+
+struct AnalysisOptions {
+  ContactOptions contacts;  // tolerance, threads; its `progress` is replaced by the one below
+  // Plan even when parts interpenetrate (they become warnings). Default: refuse.
+  bool allow_interference = false;
+  // Called with the phase ("contacts", "interference") and the fraction of it done. Optional.
+  std::function<void(std::string_view phase, double fraction)> progress;
 };
+
+struct AssemblyAnalysis {
+  ConnectionGraph graph;
+  std::vector<Interference> interferences;
+  // Thread declarations that matched no contact; interference planned over.
+  std::vector<std::string> warnings;
+  double seconds = 0.0;  // contacts and interference
+};
+
+// COMPLETE-ASSEMBLY, then the interference check. Interpenetrating parts make every blocking
+// relation built on them suspect, so unless `allow_interference` they are refused: grasp::Error
+// naming the file, each pair and its depth.
+[[nodiscard]] AssemblyAnalysis analyse_assembly(const Assembly& assembly,
+                                                const AnalysisOptions& options);
+
+// ---- planning ----
 
 // One disassembly operation: `moving` travels along `motion` away from `still`.
 struct Operation {
@@ -46,11 +68,8 @@ struct PlanStats {
   ExpandStats expand;
   SeparableStats separable;
   SweepCacheStats sweeps;
-  // The thesis' "geometric calls": SEPARABLE calls that reached geometry (not pruned by a
-  // Constrained answer or a fixed pair).
-  [[nodiscard]] std::int64_t geometric_calls() const {
-    return separable.calls - separable.constrained_pruned - separable.fixed_pruned;
-  }
+  // The thesis' "geometric calls" (SeparableStats::geometric_calls).
+  [[nodiscard]] std::int64_t geometric_calls() const { return separable.geometric_calls(); }
 };
 
 struct PlanResult {
@@ -63,15 +82,27 @@ struct PlanResult {
 };
 
 // Fixed pairs (glued, press-fit: Assembly::fixed) are honoured: a split separating one is never
-// feasible, and each group of parts fixed together is a leaf of the graph (a unit made before
-// assembly), so sequences start from it.
-// Throws grasp::Error for an unknown method, a graph of another assembly, or a decomposer that
-// cannot honour `connected = false`.
+// feasible (GeometricSeparability), and each group of parts fixed together is a leaf of the
+// graph (a unit made before assembly), so sequences start from it.
+// Throws grasp::Error for a graph of another assembly, or a method that cannot honour
+// `connected = false`.
+[[nodiscard]] PlanResult plan(PlanningContext& context, Decomposer& decomposer,
+                              SeparabilityTest& separability);
+// The request's method over GeometricSeparability, in `context`.
+[[nodiscard]] PlanResult plan(PlanningContext& context);
+// The same with a context made for this run.
 [[nodiscard]] PlanResult plan(const Assembly& assembly, const ConnectionGraph& graph,
-                              const PlanOptions& options);
+                              const PlanRequest& request);
 
-// The groups of two or more parts joined by the declared fixed pairs (connected components).
-[[nodiscard]] std::vector<PartSet> fixed_groups(const Assembly& assembly);
+// One DECOMPOSE of `node` with the request's method over GeometricSeparability, in `context`
+// (the thesis' "Node" time of Table 4.1 when `node` is the whole assembly). The request's
+// progress callback hears the candidates examined. `separable` holds SEPARABLE's counters.
+struct NodeDecomposition {
+  DecomposeResult result;
+  SeparableStats separable;
+  double seconds = 0.0;
+};
+[[nodiscard]] NodeDecomposition decompose_node(PlanningContext& context, const PartSet& node);
 
 // One disassembly sequence of the AND/OR graph: at every node, among the arcs whose children
 // both have a complete AND-tree, the one whose moving side holds the highest part index (first

@@ -12,9 +12,13 @@
 //   4. Otherwise PATH-PLAN (§3.5). A Constrained answer (S1', S2') is remembered: every later
 //      partitioning whose sides contain S1' and S2' is rejected without asking again.
 //
-//   grasp::GeometricSeparability sep(assembly, graph, {.motions = grasp::MotionModel::hybrid});
+//   grasp::PlanningContext ctx(assembly, graph, request);   // request.separable.motions, ...
+//   grasp::GeometricSeparability sep(ctx);
 //   grasp::Separation s = sep.test(lid, box_and_cargo);
-//   sep.stats().calls;  sep.sweeper().stats().hits;
+//   for (const grasp::MotionTrial& t : s.trials) use(t.motion, t.blocking);
+//   sep.stats().calls;  ctx.sweep_stats().hits;
+//
+// Each stage is a public member, run by test() in the order above and testable alone.
 //
 // Which side moves: the two sides are separated by one relative motion, so only one side's
 // motions are tried, and that side is reported as moving: the side without the node's largest
@@ -24,82 +28,71 @@
 // depends on the contacts only; symmetries (for the rigid model) depend on the whole still side.
 #pragma once
 
-#include <cstdint>
 #include <map>
-#include <string_view>
+#include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
 #include "grasp/contact/connection_graph.h"
 #include "grasp/model/assembly.h"
-#include "grasp/motion/local_freedom.h"
-#include "grasp/motion/motion.h"
-#include "grasp/plan/path_planner.h"
+#include "grasp/model/motion.h"
+#include "grasp/plan/planning_context.h"
 #include "grasp/plan/separability.h"
-#include "grasp/sweep/valid_motion.h"
 
 namespace grasp {
 
-// Which local motions SEPARABLE considers (`grasp plan --motions`).
-enum class MotionModel {
-  translations,  // the 3-D translational cone and its useful directions only
-  hybrid,        // + the screw motions of threaded contacts (§3.3.3's finite set D); default
-  rigid,         // + the 6-D twist cone (cddlib, exact), all its useful spanning twists
-};
-[[nodiscard]] std::string_view to_string(MotionModel m);
-// "translations", "hybrid", "rigid"; throws grasp::Error naming the choices otherwise.
-[[nodiscard]] MotionModel parse_motion_model(std::string_view name);
-
-struct SeparableOptions {
-  MotionModel motions = MotionModel::hybrid;
-  FreedomOptions freedom;
-  // Length tolerance of the sweeps; 0: the connection graph's tolerance.
-  double tolerance = 0.0;
-  // Asked when a side is locally free but no motion tried is valid. Not owned; null: off.
-  PathPlanner* path_planner = nullptr;
-  double path_time_limit = 10.0;  // seconds per query
-  Interrupt interrupt;            // passed to the path planner
-};
-
-struct SeparableStats {
-  std::int64_t calls = 0;               // SEPARABLE calls
-  std::int64_t locally_fixed = 0;       // rejected by local freedom (no useful motion)
-  std::int64_t freedom_computed = 0;    // freedom cones computed (the rest came from the cache)
-  std::int64_t motions_swept = 0;       // VALID-MOTION calls (a side along one motion)
-  std::int64_t path_queries = 0;        // PATH-PLAN calls
-  std::int64_t constrained_pruned = 0;  // rejected by an earlier Constrained answer
-  std::int64_t fixed_pruned = 0;        // rejected because they split a declared fixed pair
-  std::int64_t exact_cones = 0;         // cddlib conversions run (the rest: ConeCache hits)
-  std::int64_t exact_cone_hits = 0;
-  double freedom_seconds = 0.0, sweep_seconds = 0.0, path_seconds = 0.0;
-};
-
 class GeometricSeparability final : public SeparabilityTest {
  public:
-  // `assembly` and `graph` (its connection graph) must outlive this object.
+  // Over a run's context (which must outlive this object and have geometry); the motion model
+  // and the path time limit come from its request.
+  explicit GeometricSeparability(PlanningContext& context);
+  // With a context of its own, for callers that plan nothing else.
   GeometricSeparability(const Assembly& assembly, const ConnectionGraph& graph,
-                        SeparableOptions options = {});
+                        PlanRequest request = {});
+  GeometricSeparability(const Assembly&&, const ConnectionGraph&, PlanRequest = {}) = delete;
+  GeometricSeparability(const Assembly&, const ConnectionGraph&&, PlanRequest = {}) = delete;
+  ~GeometricSeparability() override;
 
-  [[nodiscard]] Separation test(const PartSet& first, const PartSet& second) override;
+  [[nodiscard]] PlanningContext& context() const { return *context_; }
 
-  [[nodiscard]] const SeparableStats& stats() const { return stats_; }
-  [[nodiscard]] const Sweeper& sweeper() const { return sweeper_; }
-  [[nodiscard]] const SeparableOptions& options() const { return options_; }
-
-  // The motions SEPARABLE tries for `moving` against `still`, in order (exposed for tests and
-  // for `grasp plan` diagnostics); empty when the side is locally fixed.
+  // ---- the stages of test(), in order ----
+  // 0. A split that separates a declared fixed pair: not separable (no geometry asked).
+  [[nodiscard]] std::optional<Separation> fixed_pair_stage(const PartSet& first,
+                                                           const PartSet& second) const;
+  // 0'. A split covered by an earlier Constrained path-planner answer: not separable.
+  [[nodiscard]] std::optional<Separation> constrained_stage(const PartSet& first,
+                                                            const PartSet& second) const;
+  // Which side moves: the one without the largest part by volume (ties: the lower index stays).
+  [[nodiscard]] MovingSide moving_side(const PartSet& first, const PartSet& second) const;
+  // 1–2. LOCAL-FREEDOM and USEFUL-DIRECTIONS: the motions SEPARABLE sweeps for `moving` against
+  // `still`, in order; empty when the side is locally fixed. Cached per (moving side, its
+  // neighbours on the still side), or per (moving, still) in the rigid model.
   [[nodiscard]] std::vector<Motion> useful_motions(const PartSet& moving, const PartSet& still);
+  // 3. VALID-MOTION of each motion in order, through the sweep cache; the first free one
+  // separates (a rotation only once rotation_exit_stage finds its exit). Every motion swept is
+  // appended to `trials` with the blocking pairs found.
+  [[nodiscard]] std::optional<Separation> sweep_stage(const PartSet& moving, const PartSet& still,
+                                                      MovingSide side,
+                                                      const std::vector<Motion>& motions,
+                                                      std::vector<MotionTrial>& trials);
+  // 3'. A rotation whose full turn sweeps free: its angle and exit translation, if any.
+  [[nodiscard]] std::optional<Motion> rotation_exit_stage(const PartSet& moving,
+                                                          const PartSet& still,
+                                                          const Motion& rotation);
+  // 4. PATH-PLAN (or "path planning off"); a Constrained answer is remembered for
+  // constrained_stage.
+  [[nodiscard]] Separation path_stage(const PartSet& first, const PartSet& second);
+
+ protected:
+  [[nodiscard]] Separation decide(const PartSet& first, const PartSet& second) override;
+  void extra_stats(SeparableStats& stats) const override;
 
  private:
-  const Assembly* assembly_;
-  const ConnectionGraph* graph_;
-  SeparableOptions options_;
-  Sweeper sweeper_;
+  std::unique_ptr<PlanningContext> own_context_;  // the convenience constructor's
+  PlanningContext* context_;
   std::vector<double> volume_;
-  std::vector<PartSet> neighbours_;
-  std::vector<PartSymmetry> symmetries_;  // per part; computed on first use (rigid model)
-  SeparableStats stats_;
-  ConeCache cones_;
+  SeparableStats stats_;  // the geometric counters (the base class counts calls and stages)
   std::map<std::pair<PartSet, PartSet>, std::vector<Motion>> freedom_cache_;
   std::vector<std::pair<PartSet, PartSet>> constrained_;
 };

@@ -4,7 +4,7 @@
 // children). A liaison-state view (states = sets of established liaisons) is the other
 // classical picture; the AND/OR graph holds the same information and is what the thesis draws.
 //
-//   grasp::PlanReportContext ctx{"generate-test", grasp::MotionModel::hybrid, 0.02};
+//   grasp::PlanReportContext ctx{grasp::Method::generate_test, grasp::MotionModel::hybrid, 0.02};
 //   std::string json = grasp::dump_json(grasp::plan_json(assembly, result, ctx));
 //   grasp::write_plan_text(std::cout, assembly, result);
 //   grasp::write_plan_dot(file, assembly, result.graph);
@@ -15,13 +15,13 @@
 #include <string>
 
 #include "grasp/model/assembly.h"
-#include "grasp/motion/motion.h"
+#include "grasp/model/motion.h"
 #include "grasp/plan/planner.h"
 
 namespace grasp {
 
 struct PlanReportContext {
-  std::string method = "generate-test";
+  Method method = Method::generate_test;
   MotionModel motions = MotionModel::hybrid;
   double contact_seconds = 0.0;  // time spent finding the contacts (reported in stats)
 };

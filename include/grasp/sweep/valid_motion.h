@@ -31,9 +31,10 @@
 #include <vector>
 
 #include "grasp/model/assembly.h"
+#include "grasp/model/blocking_pair.h"
 #include "grasp/model/error.h"
+#include "grasp/model/motion.h"
 #include "grasp/model/part_set.h"
-#include "grasp/motion/motion.h"
 
 namespace grasp {
 
@@ -44,14 +45,6 @@ struct SweepOptions {
   double tolerance = 0.0;
 };
 
-// Moving part `moving` is blocked by still part `still` along the motion (an arc of the
-// directional blocking graph, DESIGN.md).
-struct BlockingPair {
-  int moving = -1;
-  int still = -1;
-  friend bool operator==(const BlockingPair&, const BlockingPair&) = default;
-};
-
 struct SweepResult {
   // Every blocked pair (moving ∈ S, still ∈ T), ordered by moving part, then still part.
   std::vector<BlockingPair> blocking;
@@ -59,8 +52,8 @@ struct SweepResult {
 };
 
 struct SweepCacheStats {
-  std::int64_t hits = 0;    // part-pair results found in PREVIOUS-SWEEPS
-  std::int64_t misses = 0;  // part-pair sweeps computed (and then stored)
+  std::int64_t hits = 0;      // part-pair results found in PREVIOUS-SWEEPS
+  std::int64_t misses = 0;    // part-pair sweeps computed (and then stored)
   std::int64_t uncached = 0;  // part-pair sweeps of turned copies (rotation_exit)
 };
 

@@ -1,4 +1,4 @@
-#include "grasp/motion/motion.h"
+#include "grasp/model/motion.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,6 +1,6 @@
 // Motion values (motion/motion.h): normalisation, the canonical twist form, reversal and the
 // continuation of infinitesimal twists, each checked against a hand-worked case.
-#include "grasp/motion/motion.h"
+#include "grasp/model/motion.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "grasp/motion/twist.h"
+#include "grasp/model/twist.h"
 
 #include <gtest/gtest.h>
 

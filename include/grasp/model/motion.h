@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "grasp/geom/types.h"
-#include "grasp/motion/twist.h"
+#include "grasp/model/twist.h"
 
 namespace grasp {
 

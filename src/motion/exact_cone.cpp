@@ -1,16 +1,19 @@
-#include "motion/detail/exact_cone.h"
+// The exact cone of grasp/motion/exact_cone.h over cddlib's GMP rational variant.
+#include "grasp/motion/exact_cone.h"
 
 // cddlib's exact variant: the same dd_ API compiled over mpq_t when GMPRATIONAL is defined.
 #define GMPRATIONAL
+// clang-format off: setoper.h must come first
 #include <cddlib/setoper.h>
 #include <cddlib/cdd.h>
+// clang-format on
 
 #include <mutex>
 #include <string>
 
 #include "grasp/model/error.h"
 
-namespace grasp::detail {
+namespace grasp {
 
 namespace {
 
@@ -25,6 +28,7 @@ void init_cdd() {
 ExactCone exact_cone(const Eigen::MatrixXd& rows) {
   const auto dim = static_cast<int>(rows.cols());
   if (dim <= 0) throw Error("exact_cone: a cone needs at least one coordinate");
+  if (!rows.allFinite()) throw Error("exact_cone: a constraint row has a non-finite entry");
   ExactCone out;
   if (rows.rows() == 0) {
     // No constraint: the whole space, which cddlib would also return, but without a matrix.
@@ -64,4 +68,4 @@ ExactCone exact_cone(const Eigen::MatrixXd& rows) {
   return out;
 }
 
-}  // namespace grasp::detail
+}  // namespace grasp

@@ -1,0 +1,95 @@
+// What a planning run is asked to do (`grasp plan`'s options as a library value): one request
+// holding the sub-requests by value, each field in one place, every default documented. The
+// PlanningContext of a run keeps it; the decomposers, SEPARABLE and EXPAND read their part.
+//
+//   grasp::PlanRequest rq;
+//   rq.method = grasp::parse_method("generate-test");
+//   rq.graph = grasp::GraphMode::one;
+//   rq.separable.motions = grasp::MotionModel::translations;
+//   rq.interrupt = grasp::Interrupt::after(std::chrono::seconds(60));
+//   grasp::PlanResult r = grasp::plan(assembly, graph, rq);
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "grasp/motion/local_freedom.h"
+#include "grasp/plan/interrupt.h"
+
+namespace grasp {
+
+class PathPlanner;
+
+// DECOMPOSE methods (`--method`): how a subassembly's feasible partitionings are found.
+enum class Method {
+  generate_test,  // generate the candidates (CONN-PARTITIONINGS), test each (fig. 3.8)
+};
+// "generate-test".
+[[nodiscard]] std::string_view to_string(Method method);
+// The method of that name; throws grasp::Error naming the known ones otherwise.
+[[nodiscard]] Method parse_method(std::string_view name);
+// Every method's name, in the enum's order.
+[[nodiscard]] std::vector<std::string> method_names();
+
+// What EXPAND builds (`--graph`).
+enum class GraphMode {
+  full,  // the whole AND/OR graph of feasible sequences
+  one,   // the first complete AND-tree in the documented search order, and nothing more
+};
+[[nodiscard]] std::string_view to_string(GraphMode mode);  // "full", "one"
+[[nodiscard]] GraphMode parse_graph_mode(std::string_view name);
+
+// Which local motions SEPARABLE considers (`--motions`).
+enum class MotionModel {
+  translations,  // the 3-D translational cone and its useful directions only
+  hybrid,        // + the screw motions of threaded contacts (§3.3.3's finite set D); default
+  rigid,         // + the 6-D twist cone (cddlib, exact), all its useful spanning twists
+};
+[[nodiscard]] std::string_view to_string(MotionModel m);  // "translations", "hybrid", "rigid"
+[[nodiscard]] MotionModel parse_motion_model(std::string_view name);
+
+struct DecomposeOptions {
+  // Only partitionings whose two sides are both connected in the connection graph (thesis
+  // §3.2.2; default). When false every partitioning is a candidate (`--no-connected`).
+  bool connected = true;
+  // Candidate progress is reported every this many candidates within one node.
+  std::uint64_t progress_every = 4096;
+};
+
+struct SeparableOptions {
+  MotionModel motions = MotionModel::hybrid;
+  // Seconds the path planner may take per query (a person answering is not timed).
+  double path_time_limit = 10.0;
+};
+
+// Progress of a run: after each node is expanded, and every few thousand candidates within one.
+struct PlanProgress {
+  int nodes_expanded = 0;
+  int nodes = 0;  // nodes in the graph so far
+  int arcs = 0;
+  std::uint64_t candidates = 0;  // partitionings examined so far, over all nodes
+};
+
+struct PlanRequest {
+  Method method = Method::generate_test;
+  GraphMode graph = GraphMode::full;
+  DecomposeOptions decompose;
+  SeparableOptions separable;
+  // Length tolerance of the sweeps; 0: the connection graph's tolerance (docs/tolerances.md).
+  double tolerance = 0.0;
+  // Local freedom: angular tolerance, round-off clearing, special cases. Its `cache` is ignored:
+  // the run's PlanningContext supplies its own.
+  FreedomOptions freedom;
+  // Asked when a side is locally free but no motion tried is valid (thesis §3.5). Not owned.
+  // Null means path planning is off — the only form of "off".
+  PathPlanner* path_planner = nullptr;
+  // The run's one deadline and cancel token: checked between SEPARABLE calls and passed to the
+  // path planner. A run that is stopped returns what it has, marked as interrupted.
+  Interrupt interrupt;
+  std::function<void(const PlanProgress&)> progress;  // optional
+};
+
+}  // namespace grasp
