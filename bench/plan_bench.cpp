@@ -50,6 +50,7 @@ void run(benchmark::State& state, const grasp::Assembly& a, grasp::GraphMode mod
   state.counters["freedom_cones"] = static_cast<double>(r.stats.separable.freedom_computed);
   state.counters["sweeps"] = static_cast<double>(r.stats.sweeps.misses + r.stats.sweeps.uncached);
   state.counters["sweep_cache_hits"] = static_cast<double>(r.stats.sweeps.hits);
+  state.counters["sweeps_culled"] = static_cast<double>(r.stats.sweeps.culled);
 }
 
 void board_full(benchmark::State& state) {

@@ -1,17 +1,67 @@
 // VALID-MOTION over part sets and the PREVIOUS-SWEEPS cache (thesis §3.4.2).
 #include "grasp/sweep/valid_motion.h"
 
-#include <cmath>
-#include <numbers>
-#include <vector>
-
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
 #include <string>
+#include <vector>
 
 #include "grasp/model/error.h"
 #include "sweep/detail/part_sweep.h"
 
 namespace grasp {
+
+namespace {
+
+// Whether the box `a`, moved along `m` to infinity (a twist or rotation: turned about the axis,
+// and advanced along it for a twist), can meet the box `b` grown by `tol`. Conservative: false
+// only when no point of `a` can reach `b`, so the sweep's answer there is "not blocked".
+bool boxes_may_meet(const Box3& a, const Box3& b0, const Motion& m, double tol) {
+  if (a.empty() || b0.empty()) return false;
+  const Box3 b = b0.inflated(tol);
+  if (m.type == MotionType::translation) {
+    // Slabs: the t ≥ 0 at which a + t·d overlaps b along each axis.
+    double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) {
+      const double d = m.direction[k];
+      if (d == 0.0) {
+        if (a.lo[k] > b.hi[k] || a.hi[k] < b.lo[k]) return false;
+        continue;
+      }
+      double lo = (b.lo[k] - a.hi[k]) / d, hi = (b.hi[k] - a.lo[k]) / d;
+      if (lo > hi) std::swap(lo, hi);
+      t0 = std::max(t0, lo);
+      t1 = std::min(t1, hi);
+      if (t0 > t1) return false;
+    }
+    return true;
+  }
+  // Twist or rotation: a stays within the cylinder about the axis through its farthest corner,
+  // and within its axial extent (unbounded ahead for a twist, which advances).
+  const Vec3& c = m.axis_point;
+  const Vec3& u = m.axis;
+  double radius = 0.0, s_lo = std::numeric_limits<double>::infinity(), s_hi = -s_lo;
+  for (int i = 0; i < 8; ++i) {
+    const Vec3 p((i & 1) ? a.hi.x() : a.lo.x(), (i & 2) ? a.hi.y() : a.lo.y(),
+                 (i & 4) ? a.hi.z() : a.lo.z());
+    const Vec3 r = p - c;
+    const double s = r.dot(u);
+    radius = std::max(radius, (r - s * u).norm());
+    s_lo = std::min(s_lo, s);
+    s_hi = std::max(s_hi, s);
+  }
+  if (m.type == MotionType::twist) s_hi = std::numeric_limits<double>::infinity();
+  const Vec3 bc = b.center() - c;
+  const double b_radius = 0.5 * b.diagonal();
+  const double b_s = bc.dot(u);
+  if (b_s + b_radius < s_lo || b_s - b_radius > s_hi) return false;
+  return (bc - b_s * u).norm() - b_radius <= radius;
+}
+
+}  // namespace
 
 Sweeper::Sweeper(const Assembly& assembly, const SweepOptions& options)
     : assembly_(&assembly),
@@ -19,6 +69,7 @@ Sweeper::Sweeper(const Assembly& assembly, const SweepOptions& options)
                                          : 1e-6 * assembly.bounding_box().diagonal()) {
   if (options.tolerance < 0.0 || !std::isfinite(options.tolerance))
     throw Error(assembly.source, "sweep: negative or non-finite tolerance");
+  for (const Part& p : assembly.parts) boxes_.push_back(p.mesh.bounding_box());
 }
 
 bool Sweeper::blocks(int moving, int still, const Motion& motion) {
@@ -29,15 +80,22 @@ bool Sweeper::blocks(int moving, int still, const Motion& motion) {
   if (!motion.sweepable())
     throw Error(assembly_->source,
                 "sweep: a " + std::string(to_string(motion.type)) + " motion cannot be swept");
+  const Part& a = assembly_->parts[moving];
+  const Part& b = assembly_->parts[still];
+  const double tol = tolerance_ + a.mesh_deflection + b.mesh_deflection;
+  // A little more than the tolerance, so that round-off in the box test never culls a pair the
+  // exact test would call blocked.
+  if (!boxes_may_meet(boxes_[moving], boxes_[still], motion,
+                      2.0 * tol + 1e-9 * (1.0 + boxes_[still].diagonal()))) {
+    ++stats_.culled;
+    return false;
+  }
   auto k = std::make_tuple(moving, still, motion);
   if (auto it = previous_sweeps_.find(k); it != previous_sweeps_.end()) {
     ++stats_.hits;
     return it->second;
   }
   ++stats_.misses;
-  const Part& a = assembly_->parts[moving];
-  const Part& b = assembly_->parts[still];
-  const double tol = tolerance_ + a.mesh_deflection + b.mesh_deflection;
   // A twist's axis is its direction of advance (canonical form), so only "advancing or not"
   // reaches the closure test.
   const bool blocked =

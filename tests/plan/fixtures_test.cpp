@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,8 @@ struct Fixture {
   std::string example;
   GraphMode mode = GraphMode::one;
 };
+
+inline std::ostream& operator<<(std::ostream& os, const Fixture& f) { return os << f.file; }
 
 std::vector<Fixture> fixtures() {
   std::vector<Fixture> out;

@@ -183,6 +183,26 @@ TEST_P(ChipBoard, CountsAreExact) {
 
 INSTANTIATE_TEST_SUITE_P(ThreeToTen, ChipBoard, ::testing::Range(3, 11));
 
+// `--graph one` on large boards does the work of one tree only. Each node board ∪ {chip k…N}
+// offers {chip k} first (CONN-PARTITIONINGS' first pivot) and it leaves: N SEPARABLE calls. The
+// chip's first useful motion is straight up (the normal of its half-space cone); of the still
+// parts only the board's box lies on that path (the other chips stand 2 apart in x), so the
+// broad phase leaves one part-pair sweep per call and culls the other N − k boxes.
+TEST(ChipBoardOne, LinearWorkOnLargeBoards) {
+  for (int n : {50, 120}) {
+    const Assembly a = test::chip_board(n);
+    const ConnectionGraph g = complete_assembly(a);
+    PlanRequest rq;
+    rq.graph = GraphMode::one;
+    const PlanResult r = plan(a, g, rq);
+    ASSERT_EQ(r.sequence.size(), static_cast<std::size_t>(n));
+    EXPECT_EQ(r.stats.separable.calls, n);
+    EXPECT_EQ(r.stats.sweeps.misses, n);
+    EXPECT_EQ(r.stats.sweeps.culled, static_cast<std::int64_t>(n) * (n - 1) / 2);
+    for (const Operation& op : r.sequence) EXPECT_TRUE(op.motion.direction.isApprox(Vec3::UnitZ()));
+  }
+}
+
 // Fig. 4.1's sandwich (tests/support/products.h): the tray, the lid and n interlocked pieces.
 // The connection graph: tray and lid touch each other and every piece; piece i touches i ± 1.
 // Connected partitionings {A, B}: tray and lid apart, A = tray + any subset X of the pieces,

@@ -18,6 +18,8 @@
 // the solid it sweeps over a full turn about the axis, and that solid is translated along the
 // axis in the direction of advance. This is exact for parts turning inside coaxial surfaces
 // (a screw in its nut) and conservative elsewhere (it ignores the sense of rotation).
+// A broad phase first: a pair whose boxes cannot meet along the motion is not blocked (a chip on
+// a board of N chips is swept against N parts, of which only the board is near its path).
 // Cost of one part pair: a BVH over the still part's m triangles in O(m log m), then
 // O(log m + k) per moving triangle for its k candidates; never all triangle pairs. Each
 // (moving part, still part, motion) triple is computed once and then cached (PREVIOUS-SWEEPS).
@@ -55,6 +57,9 @@ struct SweepCacheStats {
   std::int64_t hits = 0;      // part-pair results found in PREVIOUS-SWEEPS
   std::int64_t misses = 0;    // part-pair sweeps computed (and then stored)
   std::int64_t uncached = 0;  // part-pair sweeps of turned copies (rotation_exit)
+  // Part pairs ruled out by their bounding boxes before the cache or any triangle: the moving
+  // part's box swept along the motion misses the still part's box (grown by the tolerance).
+  std::int64_t culled = 0;
 };
 
 // VALID-MOTION with the PREVIOUS-SWEEPS cache over one assembly (which must outlive it).
@@ -86,6 +91,7 @@ class Sweeper {
  private:
   const Assembly* assembly_;
   double tolerance_;
+  std::vector<Box3> boxes_;  // per part
   SweepCacheStats stats_;
   std::map<std::tuple<int, int, Motion>, bool> previous_sweeps_;
 };
