@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.22)
 project(grasp VERSION 0.1.0 LANGUAGES CXX)
 
 # GRASP: geometric assembly sequence planning (R. H. Wilson, Stanford 1992).
-# See ../shared/DESIGN.md (architecture) and docs/ for the conventions chosen here.
+# The design as built is docs/design.md; docs/ holds the conventions chosen here.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -1,4 +1,4 @@
-# One library per module (DESIGN.md); sources listed explicitly.
+# One library per module (docs/design.md); sources listed explicitly.
 
 add_library(grasp_geom
   geom/types.cpp

@@ -1,4 +1,4 @@
-# The command-line program; depends on everything, nothing depends on it (DESIGN.md).
+# The command-line program; depends on everything, nothing depends on it (docs/design.md).
 add_executable(grasp
   main.cpp
   console.cpp

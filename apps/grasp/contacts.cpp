@@ -1,5 +1,5 @@
 // `grasp contacts FILE`: the connection graph (thesis Def. 3.1, App. A.2) in words, and as JSON
-// with --json (DESIGN.md "contacts --json"); parts that interpenetrate are reported as warnings.
+// with --json (docs/design.md "contacts --json"); parts that interpenetrate are reported as warnings.
 #include <cmath>
 #include <cstdio>
 #include <fstream>

@@ -4,7 +4,7 @@
 //
 // OBJ is read here rather than through Assimp because Assimp 5.2 cuts object names at the first
 // blank ("o left bracket" becomes "left"), files the faces of a re-opened object under whatever
-// group came last, and stores coordinates as float; part names are a contract (DESIGN.md) and a
+// group came last, and stores coordinates as float; part names are a contract (docs/design.md) and a
 // face in the wrong part is a wrong blocking graph. Every reader yields raw parts in world
 // coordinates; finish() welds them, validates them and derives their planar faces.
 #include <assimp/postprocess.h>

@@ -50,7 +50,7 @@ ExactCone cached_exact_cone(const MatrixXd& a, const FreedomOptions& options) {
 }
 using Eigen::VectorXd;
 
-// Merges rows whose directions are within the angular tolerance (DESIGN.md): a row within the
+// Merges rows whose directions are within the angular tolerance (docs/design.md): a row within the
 // tolerance of an earlier representative is dropped, one within the tolerance of its opposite
 // becomes exactly its opposite, so that a face pair meant to be parallel gives an exact
 // lineality instead of a sliver. Rows are normalised; zero rows are dropped. Quadratic in the

@@ -1,5 +1,5 @@
 // The command-line program as a user meets it: exit statuses, one-line error messages that name
-// the file and the problem, warnings, and the `contacts --json` contract of DESIGN.md on the
+// the file and the problem, warnings, and the `contacts --json` contract of docs/design.md on the
 // three-part "simple assembly" of the thesis (App. A, figs. A.1 and A.4).
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -558,7 +558,7 @@ TEST(CliHelp, Version) {
   expect_matches(r.out, "^grasp [0-9]+\\.[0-9]+\\.[0-9]+\n$");
 }
 
-// ---- grasp plan (thesis ch. 3; DESIGN.md "plan --json") ------------------------------------
+// ---- grasp plan (thesis ch. 3; docs/design.md "plan --json") ------------------------------------
 
 std::string crate() {
   return (fs::path(GRASP_DATA_DIR) / "assemblies" / "crate.grasp.json").string();

@@ -39,7 +39,7 @@ TEST(Twist, ScrewAdvancesPitchPerTurnAlongItsAxis) {
 }
 
 TEST(Twist, ConstraintRowIsNormalDotPointVelocity) {
-  // DESIGN.md: [nᵀ, (p × n)ᵀ]·(v, ω) = n · (v + ω × p).
+  // docs/design.md: [nᵀ, (p × n)ᵀ]·(v, ω) = n · (v + ω × p).
   PointPlaneConstraint c;
   c.point = {1, -2, 0.5};
   c.normal = Vec3(0.3, 0.4, 1).normalized();

@@ -4,7 +4,7 @@
 //   grasp::ConnectionGraph g = grasp::complete_assembly(assembly);
 //   for (const grasp::Link& l : g.links) ...
 //
-// Point-plane constraint convention (thesis §3.1.2, DESIGN.md): part `moving` touches part `still`
+// Point-plane constraint convention (thesis §3.1.2, docs/design.md): part `moving` touches part `still`
 // at `point`, where `normal` is the outward normal of still's surface. A local motion (twist
 // about the world origin) ΔX = (v, ω) violates the constraint when [nᵀ, (p × n)ᵀ]·ΔX < 0. Every
 // contact point gives two complementary constraints, one for each part moving.

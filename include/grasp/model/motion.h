@@ -1,4 +1,4 @@
-// The motion of one assembly operation, stored as disassembly (DESIGN.md): the `moving` side
+// The motion of one assembly operation, stored as disassembly (docs/design.md): the `moving` side
 // travels along it away from the `still` side. The kinds match the JSON of `grasp plan`:
 // translation, twist, rotation, path, unspecified (thesis §3.2.4, §3.4.1, §3.5). The one motion
 // value type of the library: the sweeper tests it, the planner stores it on AND-arcs, the

@@ -1,4 +1,4 @@
-// Twists: infinitesimal rigid motions about the world origin (thesis §3.1.2, §3.3; DESIGN.md).
+// Twists: infinitesimal rigid motions about the world origin (thesis §3.1.2, §3.3; docs/design.md).
 //
 //   grasp::Twist lift = grasp::Twist::translation({0, 0, 1});
 //   grasp::Twist turn = grasp::Twist::rotation(axis_point, {0, 0, 1});

@@ -10,7 +10,7 @@
 //
 // Both cones are exact in the combinatorial sense: the H→V conversion runs in cddlib's GMP
 // rational arithmetic on the (exactly converted) double constraint rows, after near-parallel
-// normals have been merged and round-off-sized row entries cleared (DESIGN.md), so a cube on
+// normals have been merged and round-off-sized row entries cleared (docs/design.md), so a cube on
 // a slab is a half-space and not a narrow wedge. Cost: one double description run, polynomial
 // in the number of constraints k for the fixed dimension 3 or 6.
 #pragma once

@@ -23,7 +23,7 @@ namespace grasp {
 
 struct AndArc {
   int parent = -1;
-  int moving = -1;  // the child that travels away (DESIGN.md: disassembly)
+  int moving = -1;  // the child that travels away (docs/design.md: disassembly)
   int still = -1;
   Motion motion;
 };

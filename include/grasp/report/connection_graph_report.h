@@ -1,4 +1,4 @@
-// Writers for the connection graph: the JSON of `grasp contacts --json` (DESIGN.md) and a
+// Writers for the connection graph: the JSON of `grasp contacts --json` (docs/design.md) and a
 // description in words in the manner of the thesis' fig. A.4.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Writers for a planning result (`grasp plan`): the JSON of DESIGN.md ("plan --json"), the plan
+// Writers for a planning result (`grasp plan`): the JSON of docs/design.md ("plan --json"), the plan
 // in words in assembly order, and Graphviz DOT of the AND/OR graph in the manner of the
 // thesis' fig. 2.13 (subassemblies as boxes, each AND-arc a dot joining a node to its two
 // children). A liaison-state view (states = sets of established liaisons) is the other
@@ -27,11 +27,11 @@ struct PlanReportContext {
 };
 
 // {"assembly", "parts", "method", "motions", "graph": {"nodes", "arcs"}, "counts": {"nodes",
-// "arcs", "trees"}, "sequence", ["reason"], ["warnings"], "stats"} as DESIGN.md specifies;
+// "arcs", "trees"}, "sequence", ["reason"], ["warnings"], "stats"} as docs/design.md specifies;
 // lengths tidied to the assembly's scale.
 [[nodiscard]] nlohmann::ordered_json plan_json(const Assembly& assembly, const PlanResult& result,
                                                const PlanReportContext& context);
-// One motion as JSON: {"type": "translation", "direction": [..]} etc. (DESIGN.md).
+// One motion as JSON: {"type": "translation", "direction": [..]} etc. (docs/design.md).
 [[nodiscard]] nlohmann::ordered_json motion_json(const Motion& motion, double scale);
 
 // The sequence in assembly order ("1. Place cargo into box from above (translation along −z)."),
