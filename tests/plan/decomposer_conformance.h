@@ -208,15 +208,8 @@ inline std::set<Mask> brute_feasible(const Assembly& a, const ConnectionGraph& g
                                      const PlanRequest& rq, bool connected) {
   GeometricSeparability sep(a, g, rq);
   const std::vector<Mask> nb = neighbour_masks(g);
-  std::vector<int> parts;
-  for (int i = 0; i < 64; ++i)
-    if ((node >> i) & 1U) parts.push_back(i);
   std::set<Mask> out;
-  const int k = static_cast<int>(parts.size());
-  for (Mask sub = 1; k > 1 && sub < (Mask{1} << (k - 1)); ++sub) {
-    Mask first = 0;
-    for (int i = 1; i < k; ++i)
-      if ((sub >> (i - 1)) & 1U) first |= Mask{1} << parts[i];
+  for (Mask first : all_splits(node)) {
     const Mask second = node & ~first;
     if (connected && !(plan_test::connected(nb, first) && plan_test::connected(nb, second)))
       continue;

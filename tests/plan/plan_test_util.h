@@ -90,22 +90,30 @@ inline bool connected(const std::vector<Mask>& nb, Mask m) {
   return seen == m;
 }
 
-// Oracle: all unordered partitionings of `node` with both sides connected, as the side that
-// does not hold the node's lowest part. Tries all 2^(k-1) subsets.
-inline std::set<Mask> brute_conn_partitionings(const ConnectionGraph& g, Mask node) {
-  const std::vector<Mask> nb = neighbour_masks(g);
+// Every unordered partitioning of `node`, as the side that does not hold the node's lowest
+// part: all 2^(k-1) − 1 subsets of the other k − 1 parts.
+inline std::vector<Mask> all_splits(Mask node) {
   std::vector<int> parts;
   for (int i = 0; i < 64; ++i)
     if ((node >> i) & 1U) parts.push_back(i);
-  std::set<Mask> out;
+  std::vector<Mask> out;
   const int k = static_cast<int>(parts.size());
-  if (k < 2) return out;
-  for (Mask sub = 1; sub < (Mask{1} << (k - 1)); ++sub) {
+  for (Mask sub = 1; k > 1 && sub < (Mask{1} << (k - 1)); ++sub) {
     Mask first = 0;
     for (int i = 1; i < k; ++i)
       if ((sub >> (i - 1)) & 1U) first |= Mask{1} << parts[i];
-    if (connected(nb, first) && connected(nb, node & ~first)) out.insert(first);
+    out.push_back(first);
   }
+  return out;
+}
+
+// Oracle: all unordered partitionings of `node` with both sides connected, as the side that
+// does not hold the node's lowest part.
+inline std::set<Mask> brute_conn_partitionings(const ConnectionGraph& g, Mask node) {
+  const std::vector<Mask> nb = neighbour_masks(g);
+  std::set<Mask> out;
+  for (Mask first : all_splits(node))
+    if (connected(nb, first) && connected(nb, node & ~first)) out.insert(first);
   return out;
 }
 
