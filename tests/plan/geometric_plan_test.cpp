@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -365,6 +366,132 @@ TEST(Separable, TheBaseStaysPut) {
   EXPECT_EQ(s1.motion, s2.motion);
   EXPECT_EQ(sep.stats().freedom_computed, 1);  // the second call reused the cone
 }
+
+// ---- SEPARABLE's stages, one at a time (fig. 3.10), on the crate and the simple assembly ----
+
+namespace stages {
+
+PartSet parts_named(const Assembly& a, std::initializer_list<const char*> names) {
+  PartSet s(static_cast<int>(a.parts.size()));
+  for (const char* n : names) s.insert(a.find_part(n));
+  return s;
+}
+
+// In the whole crate the cargo is locally free (the box is open at the top and on the left) but
+// the L-shaped lid covers both openings: every useful motion is swept, every one hits the lid,
+// and with path planning off the answer is "no" from the last stage. The trials keep what was
+// learned: each motion with its blocking pairs, all of the cargo (moving) against still parts,
+// the lid among them.
+TEST(SeparableStages, TrialsKeepTheBlockingPairs) {
+  const Assembly a = load("crate.grasp.json");
+  const ConnectionGraph g = complete_assembly(a);
+  GeometricSeparability sep(a, g);
+  const int cargo = a.find_part("cargo"), lid = a.find_part("lid");
+  const PartSet moving = parts_named(a, {"cargo"});
+  const PartSet rest = parts_named(a, {"box", "lid", "screw1", "screw2"});
+  const Separation s = sep.test(moving, rest);
+  EXPECT_FALSE(s.separable);
+  EXPECT_EQ(s.stage, SeparationStage::path_planner);
+  EXPECT_EQ(s.moving, MovingSide::first);
+  ASSERT_FALSE(s.trials.empty());
+  EXPECT_EQ(s.trials.size(), sep.useful_motions(moving, rest).size());
+  for (const MotionTrial& t : s.trials) {
+    ASSERT_FALSE(t.blocking.empty()) << "a free motion would have separated";
+    bool lid_blocks = false;
+    for (const BlockingPair& b : t.blocking) {
+      EXPECT_EQ(b.moving, cargo);
+      EXPECT_TRUE(rest.contains(b.still));
+      lid_blocks |= b.still == lid;
+    }
+    EXPECT_TRUE(lid_blocks);
+  }
+  // The screw unscrews: decided by a sweep, the separating motion the last trial, free.
+  const Separation screw =
+      sep.test(parts_named(a, {"box", "cargo", "lid", "screw2"}), parts_named(a, {"screw1"}));
+  ASSERT_TRUE(screw.separable);
+  EXPECT_EQ(screw.stage, SeparationStage::sweep);
+  EXPECT_EQ(screw.moving, MovingSide::second);  // the box is the largest part: it stays
+  ASSERT_FALSE(screw.trials.empty());
+  EXPECT_TRUE(screw.trials.back().blocking.empty());
+  EXPECT_EQ(screw.trials.back().motion, screw.motion);
+  EXPECT_EQ(sep.stats().calls, 2);
+}
+
+TEST(SeparableStages, FixedPairsAndMovingSide) {
+  Assembly a = load("crate.grasp.json");
+  a.fixed.push_back({a.find_part("box"), a.find_part("cargo"), FixedKind::welded});
+  const ConnectionGraph g = complete_assembly(a);
+  GeometricSeparability sep(a, g);
+  const PartSet cargo = parts_named(a, {"cargo"}), box = parts_named(a, {"box"});
+  const std::optional<Separation> f = sep.fixed_pair_stage(cargo, box);
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->stage, SeparationStage::fixed_pair);
+  EXPECT_EQ(f->reason, "'box' and 'cargo' are declared welded");
+  EXPECT_FALSE(sep.fixed_pair_stage(parts_named(a, {"lid"}), box).has_value());
+  // Through test(): decided before any geometry, and counted as pruned.
+  EXPECT_EQ(sep.test(cargo, box).stage, SeparationStage::fixed_pair);
+  EXPECT_TRUE(sep.test(cargo, box).trials.empty());
+  EXPECT_EQ(sep.stats().fixed_pruned, 2);
+  EXPECT_EQ(sep.stats().geometric_calls(), 0);
+  // The box is the largest part by volume: the other side moves, whichever is first.
+  EXPECT_EQ(sep.moving_side(parts_named(a, {"lid"}), box), MovingSide::first);
+  EXPECT_EQ(sep.moving_side(box, parts_named(a, {"lid"})), MovingSide::second);
+}
+
+// The peg of the simple assembly is threaded into block2: with translations only its cone is
+// the origin (the flanks forbid the axial slide, the cylinder every radial one), so local
+// freedom decides; with hybrid motions the screw is the one useful motion and it is free.
+TEST(SeparableStages, LocalFreedomDecidesALockedPeg) {
+  const Assembly a = load("simple.grasp.json");
+  const ConnectionGraph g = complete_assembly(a);
+  const PartSet peg = parts_named(a, {"peg"}), block2 = parts_named(a, {"block2"});
+  PlanRequest rq;
+  rq.separable.motions = MotionModel::translations;
+  GeometricSeparability translations(a, g, rq);
+  EXPECT_TRUE(translations.useful_motions(peg, block2).empty());
+  const Separation s = translations.test(peg, block2);
+  EXPECT_EQ(s.stage, SeparationStage::local_freedom);
+  EXPECT_EQ(translations.stats().locally_fixed, 1);
+  GeometricSeparability hybrid(a, g);
+  const std::vector<Motion> m = hybrid.useful_motions(peg, block2);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0].type, MotionType::twist);
+  std::vector<MotionTrial> trials;
+  const std::optional<Separation> swept =
+      hybrid.sweep_stage(peg, block2, MovingSide::first, m, trials);
+  ASSERT_TRUE(swept.has_value());
+  EXPECT_EQ(swept->stage, SeparationStage::sweep);
+  ASSERT_EQ(trials.size(), 1u);
+  EXPECT_TRUE(trials[0].blocking.empty());
+}
+
+// A Constrained answer of the path planner is remembered: a later split whose sides hold the
+// constraining sets is refused by the constrained stage, without asking again.
+TEST(SeparableStages, ConstrainedAnswersAreRemembered) {
+  const Assembly a = load("crate.grasp.json");
+  const ConnectionGraph g = complete_assembly(a);
+  std::vector<std::string> names;
+  for (const Part& p : a.parts) names.push_back(p.name);
+  AnswersPathPlanner recorded(R"([{"first": ["cargo"], "second": ["box", "lid", "screw1", "screw2"],
+      "answer": "constrained", "constrained_first": ["cargo"], "constrained_second": ["lid"]}])",
+                              "answers.json", names);
+  PlanRequest rq;
+  rq.path_planner = &recorded;
+  GeometricSeparability sep(a, g, rq);
+  const PartSet cargo = parts_named(a, {"cargo"});
+  EXPECT_FALSE(sep.constrained_stage(cargo, parts_named(a, {"box", "lid"})).has_value());
+  const Separation first = sep.test(cargo, parts_named(a, {"box", "lid", "screw1", "screw2"}));
+  EXPECT_EQ(first.stage, SeparationStage::path_planner);
+  EXPECT_FALSE(first.separable);
+  const std::optional<Separation> later =
+      sep.constrained_stage(cargo, parts_named(a, {"box", "lid", "screw1"}));
+  ASSERT_TRUE(later.has_value());
+  EXPECT_EQ(later->stage, SeparationStage::constrained);
+  EXPECT_FALSE(sep.constrained_stage(cargo, parts_named(a, {"box", "screw1"})).has_value());
+  EXPECT_EQ(sep.stats().path_queries, 1);
+}
+
+}  // namespace stages
 
 }  // namespace
 }  // namespace grasp
