@@ -85,11 +85,10 @@ TEST_P(PlanFixture, SameGraphAndSequenceAsBefore) {
   std::ifstream in(fs::path(GRASP_TEST_DATA_DIR) / "plan-fixtures" / f.file);
   const ordered_json want = ordered_json::parse(in);
   const bool digest = want["graph"].contains("fnv1a64");
-  const bool slow = digest || f.example.find("friction") != std::string::npos ||
-                    f.example.find("engine-42") != std::string::npos ||
-                    f.example.find("engine-30") != std::string::npos ||
-                    f.example.find("transmission-21") != std::string::npos ||
-                    f.example.find("doorbell") != std::string::npos;
+  // The unoptimised build plans only the three small examples (the others take minutes there).
+  const bool slow =
+      digest || !(f.example.rfind("crate", 0) == 0 || f.example.rfind("simple", 0) == 0 ||
+                  f.example.rfind("blocks", 0) == 0);
   if (kReduced && slow) GTEST_SKIP() << "slow in the unoptimised build; checked in Release";
 
   const Assembly a = load_assembly(fs::path(GRASP_DATA_DIR) / "assemblies" / f.example).assembly;
