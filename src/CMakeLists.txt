@@ -6,6 +6,7 @@ add_library(grasp_geom
   geom/surface.cpp
   geom/bvh.cpp
   geom/polygon2.cpp
+  geom/distance.cpp
 )
 target_include_directories(grasp_geom PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(grasp_geom PUBLIC Eigen3::Eigen PRIVATE grasp_warnings)

@@ -27,6 +27,7 @@ grasp_test(grasp_geom_tests
   geom/mesh_test.cpp
   geom/bvh_test.cpp
   geom/polygon2_test.cpp
+  geom/distance_test.cpp
   model/part_set_test.cpp
   model/twist_test.cpp
   model/motion_test.cpp
@@ -46,6 +47,7 @@ grasp_test(grasp_contact_tests
   contact/symmetry_test.cpp
   contact/examples_test.cpp
   contact/csg_contacts_test.cpp
+  contact/clearance_test.cpp
 )
 grasp_test(grasp_cli_tests
   apps/cli_test.cpp

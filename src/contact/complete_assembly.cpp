@@ -9,12 +9,16 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <optional>
+#include <set>
 #include <thread>
+#include <tuple>
 
 #include "contact/detail/features.h"
 #include "contact/detail/rules.h"
-#include "grasp/geom/polygon2.h"
 #include "grasp/contact/connection_graph.h"
+#include "grasp/geom/distance.h"
+#include "grasp/geom/polygon2.h"
 
 namespace grasp {
 namespace detail {
@@ -106,8 +110,9 @@ PartFeatures make_features(const Part& part, double eps) {
     for (std::size_t i = 0; i < tris.size() && !spans; ++i) {
       for (std::size_t j = i + 1; j < tris.size() && !spans; ++j) {
         for (std::size_t k = j + 1; k < tris.size() && !spans; ++k) {
-          spans = std::abs(mesh.normal(tris[i]).cross(mesh.normal(tris[j])).dot(
-                      mesh.normal(tris[k]))) > 1e-6;
+          spans =
+              std::abs(mesh.normal(tris[i]).cross(mesh.normal(tris[j])).dot(mesh.normal(tris[k]))) >
+              1e-6;
         }
       }
     }
@@ -154,8 +159,7 @@ std::vector<Contact> pair_contacts(const PartFeatures& fa, const PartFeatures& f
     const int a = fa.face_of_triangle[ta], b = fb.face_of_triangle[tb];
     if (a >= 0 && b >= 0) by_faces[{a, b}].emplace_back(ta, tb);
   }
-  const detail::RuleContext context{fa, fb, tolerance, options.angular_tolerance,
-                                    assembly.threads};
+  const detail::RuleContext context{fa, fb, tolerance, options.angular_tolerance, assembly.threads};
   const Part& pa = *fa.part;
   const Part& pb = *fb.part;
   for (const auto& [faces, face_pairs] : by_faces) {
@@ -182,6 +186,110 @@ std::vector<Contact> pair_contacts(const PartFeatures& fa, const PartFeatures& f
 }  // namespace
 }  // namespace detail
 
+namespace {
+
+// The clearance of a pair under the options (see ContactOptions::clearance).
+double pair_clearance(const detail::PartFeatures& a, const detail::PartFeatures& b,
+                      const ContactOptions& options) {
+  if (options.clearance >= 0.0) return options.clearance;
+  return kDefaultClearanceFraction * std::min(a.box.diagonal(), b.box.diagonal());
+}
+
+// Smallest distance between two boxes (0 when they overlap).
+double box_distance(const Box3& a, const Box3& b) {
+  const Vec3 gap = (a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(Vec3::Zero());
+  return gap.norm();
+}
+
+// Union-find over part indices, for the islands of the contact graph.
+struct Islands {
+  explicit Islands(int n) : parent(static_cast<std::size_t>(n)) {
+    for (int i = 0; i < n; ++i) parent[static_cast<std::size_t>(i)] = i;
+  }
+  int find(int i) {
+    while (parent[static_cast<std::size_t>(i)] != i)
+      i = parent[static_cast<std::size_t>(i)] =
+          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+    return i;
+  }
+  bool join(int i, int j) {
+    i = find(i);
+    j = find(j);
+    if (i == j) return false;
+    parent[static_cast<std::size_t>(std::max(i, j))] = std::min(i, j);
+    return true;
+  }
+  std::vector<int> parent;
+};
+
+// Clearance links (ContactOptions::clearance): pairs without a contact whose surfaces come within
+// their clearance; in the automatic mode only those that join islands, nearest first. Links stay
+// sorted by (a, b).
+void add_clearance_links(const Assembly& assembly, const std::vector<detail::PartFeatures>& f,
+                         const ContactOptions& options, int threads, ConnectionGraph& graph) {
+  if (options.clearance == 0.0) return;
+  const bool automatic = options.clearance < 0.0;
+  const int n = graph.part_count;
+  Islands islands(n);
+  std::set<std::pair<int, int>> linked;
+  for (const Link& l : graph.links) {
+    linked.emplace(l.a, l.b);
+    islands.join(l.a, l.b);
+  }
+  double margin = 0.0;
+  std::vector<Box3> boxes(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    boxes[i] = f[i].box;
+    margin = std::max(margin, pair_clearance(f[i], f[i], options));
+  }
+  const Bvh parts(boxes);
+  std::vector<std::pair<int, int>> candidates;
+  for_each_overlapping_pair(parts, parts, margin, [&](int i, int j) {
+    if (i >= j || linked.count({i, j}) != 0) return;
+    if (automatic && islands.find(i) == islands.find(j)) return;
+    if (box_distance(f[i].box, f[j].box) <= pair_clearance(f[i], f[j], options))
+      candidates.emplace_back(i, j);
+  });
+  std::sort(candidates.begin(), candidates.end());
+  std::vector<std::optional<ClosestPair>> found(candidates.size());
+  detail::parallel_for(static_cast<int>(candidates.size()), threads, [&](int k) {
+    const auto [i, j] = candidates[k];
+    found[k] = mesh_distance(assembly.parts[i].mesh, f[i].triangles, assembly.parts[j].mesh,
+                             f[j].triangles, pair_clearance(f[i], f[j], options));
+  });
+  // Nearest first (ties by part pair), so the automatic mode keeps the smallest gaps.
+  std::vector<std::size_t> order;
+  for (std::size_t k = 0; k < candidates.size(); ++k)
+    if (found[k]) order.push_back(k);
+  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return std::tie(found[x]->distance, candidates[x]) <
+           std::tie(found[y]->distance, candidates[y]);
+  });
+  bool added = false;
+  for (std::size_t k : order) {
+    Link link;
+    link.a = candidates[k].first;
+    link.b = candidates[k].second;
+    if (automatic && !islands.join(link.a, link.b)) continue;
+    Contact c;
+    c.type = ContactType::clearance;
+    c.gap = found[k]->distance;
+    c.points = {found[k]->on_first, found[k]->on_second};
+    const Vec3 d = found[k]->on_second - found[k]->on_first;
+    const Vec3 towards = d.norm() > 0.0 ? d : Vec3(f[link.b].box.center() - f[link.a].box.center());
+    c.normal = towards.norm() > 0.0 ? Vec3(towards.normalized()) : Vec3(Vec3::UnitZ());
+    link.contacts.push_back(std::move(c));
+    graph.links.push_back(std::move(link));
+    added = true;
+  }
+  if (added) {
+    std::sort(graph.links.begin(), graph.links.end(),
+              [](const Link& x, const Link& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
+  }
+}
+
+}  // namespace
+
 double resolve_tolerance(const Assembly& assembly, const ContactOptions& options) {
   if (options.tolerance > 0.0) return options.tolerance;
   const double diagonal = assembly.bounding_box().diagonal();
@@ -199,9 +307,8 @@ ConnectionGraph complete_assembly(const Assembly& assembly, const ContactOptions
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 
   std::vector<detail::PartFeatures> features(n);
-  detail::parallel_for(n, threads, [&](int i) {
-    features[i] = detail::make_features(assembly.parts[i], tol);
-  });
+  detail::parallel_for(n, threads,
+                       [&](int i) { features[i] = detail::make_features(assembly.parts[i], tol); });
 
   double max_deflection = 0.0;
   std::vector<Box3> boxes(n);
@@ -240,6 +347,7 @@ ConnectionGraph complete_assembly(const Assembly& assembly, const ContactOptions
     }
     graph.links.push_back(std::move(link));
   }
+  add_clearance_links(assembly, features, options, threads, graph);
   if (options.progress) options.progress(1.0);
   return graph;
 }

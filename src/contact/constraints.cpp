@@ -38,6 +38,8 @@ void append_constraints(const Contact& contact, int a, int b,
     case ContactType::point:
       for (const Vec3& p : contact.points) add(p, contact.normal);
       break;
+    case ContactType::clearance:
+      break;  // connectivity only: no constraint
     case ContactType::cylindrical:
     case ContactType::threaded: {
       const Vec3 axis = contact.axis.normalized();
@@ -56,8 +58,8 @@ void append_constraints(const Contact& contact, int a, int b,
         const Vec3 foot = contact.points[0] + axis.dot(q - contact.points[0]) * axis;
         const Vec3 radial = (q - foot).normalized();
         const Vec3 tangent = axis.cross(radial);
-        const double h = (contact.hand == Hand::right ? 1.0 : -1.0) * contact.pitch /
-                         (2.0 * std::numbers::pi);
+        const double h =
+            (contact.hand == Hand::right ? 1.0 : -1.0) * contact.pitch / (2.0 * std::numbers::pi);
         const Vec3 flank = (contact.radius * axis - h * tangent).normalized();
         add(q, flank);
         add(q, -flank);

@@ -1,7 +1,5 @@
 #include "grasp/report/connection_graph_report.h"
 
-#include "report/detail/numbers.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -9,6 +7,8 @@
 #include <cstdlib>
 #include <string>
 #include <vector>
+
+#include "report/detail/numbers.h"
 
 namespace grasp {
 namespace {
@@ -39,6 +39,7 @@ ordered_json contact_json(const Contact& c, const Link& link, double scale) {
     j["hand"] = c.hand == Hand::right ? "right" : "left";
   }
   if (c.type == ContactType::planar) j["area"] = number(c.area, scale * scale);
+  if (c.type == ContactType::clearance) j["gap"] = number(c.gap, scale);
   return j;
 }
 
@@ -87,6 +88,12 @@ std::string describe(const Contact& c, const Link& link, int self, const Assembl
     case ContactType::sphere_plane:
     case ContactType::point:
       s += ", normal " + fmt(n, 1.0) + at();
+      break;
+    case ContactType::clearance:
+      s = "clearance of " + fmt(c.gap, scale) + " (no contact; linked for connectivity only)";
+      if (c.points.size() == 2)
+        s += ", closest points " + fmt(c.points[flip ? 1 : 0], scale) + " and " +
+             fmt(c.points[flip ? 0 : 1], scale);
       break;
   }
   return s;
@@ -257,7 +264,8 @@ void write_connection_graph_dot(std::ostream& out, const Assembly& assembly,
     std::vector<std::pair<std::string, int>> types;
     for (const Contact& c : l.contacts) {
       const std::string t(to_string(c.type));
-      auto it = std::find_if(types.begin(), types.end(), [&](const auto& e) { return e.first == t; });
+      auto it =
+          std::find_if(types.begin(), types.end(), [&](const auto& e) { return e.first == t; });
       if (it == types.end()) {
         types.emplace_back(t, 1);
       } else {

@@ -10,10 +10,13 @@
 
 namespace grasp::test {
 
+// The contact rules (App. A.2) alone: clearance links are off, since these tests place parts
+// apart on purpose to show that they do not touch (clearance_test.cpp tests the links).
 inline ConnectionGraph graph_of(std::vector<Part> parts, ContactOptions options = {},
                                 std::vector<ThreadDeclaration> threads = {}) {
   Assembly a = make_assembly(std::move(parts));
   a.threads = std::move(threads);
+  options.clearance = 0.0;
   return complete_assembly(a, options);
 }
 

@@ -23,7 +23,9 @@ ConnectionGraph graph_of_json(const std::string& parts, const std::string& extra
   std::ofstream(file) << R"({"name": "t", "parts": [)" << parts << "]" << extra << "}";
   const Assembly a = load_assembly(file).assembly;
   EXPECT_TRUE(find_interferences(a).empty());
-  return complete_assembly(a);
+  ContactOptions rules_only;  // the contact rules alone, as contact_test_util.h's graph_of
+  rules_only.clearance = 0.0;
+  return complete_assembly(a, rules_only);
 }
 
 TEST(CsgContacts, PlateHoleHonoured) {
@@ -33,7 +35,8 @@ TEST(CsgContacts, PlateHoleHonoured) {
            {"type": "cylinder", "radius": 1, "height": 3, "translation": [2, 2, -1]}]}})";
   // A unit cube inside the hole's outline (half-diagonal 0.71 < 1): it rests on nothing.
   EXPECT_TRUE(graph_of_json(plate + R"(, {"name": "small", "shape": {"type": "box",
-      "size": [1, 1, 1], "translation": [1.5, 1.5, 1]}})").links.empty());
+      "size": [1, 1, 1], "translation": [1.5, 1.5, 1]}})")
+                  .links.empty());
   // A 3×3 cube bridging the hole touches the plate's top minus the hole.
   const ConnectionGraph g = graph_of_json(plate + R"(, {"name": "big", "shape": {"type": "box",
       "size": [3, 3, 1], "translation": [0.5, 0.5, 1]}})");
@@ -42,7 +45,7 @@ TEST(CsgContacts, PlateHoleHonoured) {
   const Contact& c = g.links[0].contacts[0];
   EXPECT_EQ(c.type, ContactType::planar);
   EXPECT_EQ(c.points.size(), 4u);  // the big cube's bottom square
-  EXPECT_GT(c.area, 9.0 - kPi);          // the meshed hole is an inscribed polygon: smaller
+  EXPECT_GT(c.area, 9.0 - kPi);    // the meshed hole is an inscribed polygon: smaller
   EXPECT_LT(c.area, 9.0 - 0.97 * kPi);
 }
 
@@ -124,8 +127,8 @@ TEST(CsgContacts, ThreadedDeclarationAndItsAbsence) {
   const ConnectionGraph plain = graph_of_json(parts);
   ASSERT_EQ(plain.links.size(), 1u);
   EXPECT_EQ(count_type(plain.links[0], ContactType::cylindrical), 1);
-  const ConnectionGraph screwed =
-      graph_of_json(parts, R"(, "threads": [{"point": [0, 1, 0.2], "pitch": 0.5, "hand": "left"}])");
+  const ConnectionGraph screwed = graph_of_json(
+      parts, R"(, "threads": [{"point": [0, 1, 0.2], "pitch": 0.5, "hand": "left"}])");
   ASSERT_EQ(screwed.links.size(), 1u);
   const Contact* t = first_of(screwed.links[0], ContactType::threaded);
   ASSERT_NE(t, nullptr);

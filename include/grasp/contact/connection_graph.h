@@ -4,10 +4,10 @@
 //   grasp::ConnectionGraph g = grasp::complete_assembly(assembly);
 //   for (const grasp::Link& l : g.links) ...
 //
-// Point-plane constraint convention (thesis §3.1.2, docs/design.md): part `moving` touches part `still`
-// at `point`, where `normal` is the outward normal of still's surface. A local motion (twist
-// about the world origin) ΔX = (v, ω) violates the constraint when [nᵀ, (p × n)ᵀ]·ΔX < 0. Every
-// contact point gives two complementary constraints, one for each part moving.
+// Point-plane constraint convention (thesis §3.1.2, docs/design.md): part `moving` touches part
+// `still` at `point`, where `normal` is the outward normal of still's surface. A local motion
+// (twist about the world origin) ΔX = (v, ω) violates the constraint when [nᵀ, (p × n)ᵀ]·ΔX < 0.
+// Every contact point gives two complementary constraints, one for each part moving.
 #pragma once
 
 #include <functional>
@@ -22,7 +22,20 @@
 
 namespace grasp {
 
-enum class ContactType { planar, cylindrical, cylinder_plane, sphere_plane, threaded, edge, point };
+// `clearance` is not a contact of the thesis: two parts that do not touch but come within the
+// clearance distance (a fit with play, a washer below an arm). It links them for connectivity
+// only and carries no point-plane constraint: nothing restrains them locally, and the sweeps
+// decide blocking with the real geometry.
+enum class ContactType {
+  planar,
+  cylindrical,
+  cylinder_plane,
+  sphere_plane,
+  threaded,
+  edge,
+  point,
+  clearance
+};
 [[nodiscard]] std::string_view to_string(ContactType t);
 
 // One contact between the two parts of a link, seen from the link's first part `a`.
@@ -48,6 +61,9 @@ struct Contact {
   Vec3 ref = Vec3::Zero();
   std::vector<AngularRange> arcs;
   double area = 0.0;  // planar, cylindrical, threaded: area of the common surface
+  // clearance: the smallest distance between the two parts; `points` holds the closest point
+  // of a, then of b, and `normal` points from a towards b.
+  double gap = 0.0;
 };
 
 struct PointPlaneConstraint {
@@ -62,6 +78,7 @@ struct PointPlaneConstraint {
 
 struct Link {
   int a = -1, b = -1;  // a < b
+  // Either real contacts (with constraints), or one clearance "contact" and no constraints.
   std::vector<Contact> contacts;
   // In complementary pairs: for each contact point, first a moving against b, then b against a.
   std::vector<PointPlaneConstraint> constraints;
@@ -69,11 +86,15 @@ struct Link {
 
 struct ConnectionGraph {
   int part_count = 0;
-  double tolerance = 0.0;  // the length tolerance the graph was built with
+  double tolerance = 0.0;   // the length tolerance the graph was built with
   std::vector<Link> links;  // sorted by (a, b)
 
   // The link between parts i and j (either order), or nullptr.
   [[nodiscard]] const Link* find(int i, int j) const;
+  // Whether the link is a clearance link (no contact, no constraint).
+  [[nodiscard]] static bool is_clearance(const Link& link) {
+    return link.contacts.size() == 1 && link.contacts[0].type == ContactType::clearance;
+  }
   [[nodiscard]] std::size_t constraint_count() const;
 };
 
@@ -88,11 +109,24 @@ struct ContactOptions {
   // Detect the polyhedral contacts of thesis §3.1.3 that are not face-face (edge-face,
   // vertex-face, convex edge or vertex in a concave edge or corner) between mesh facets.
   bool polyhedral_contacts = true;
+  // Clearance links between parts that do not touch (docs/tolerances.md, "Clearance"):
+  // - negative (the default, "auto"): only where the contacts leave the product in pieces —
+  //   between parts of different islands of the contact graph, nearest gap first, as long as it
+  //   joins two islands (a minimum spanning forest over the gaps), for gaps up to
+  //   kDefaultClearanceFraction of the smaller part's bounding-box diagonal. A product whose
+  //   contacts connect it gets none.
+  // - positive: every pair of parts without a contact whose surfaces come within this length.
+  // - 0: none (the thesis' connection graph).
+  double clearance = -1.0;
   // Worker threads for the pairwise tests (0: hardware concurrency). Results do not depend on it.
   int threads = 1;
   // Called now and then with the fraction of candidate part pairs done.
   std::function<void(double fraction)> progress;
 };
+
+// The default clearance, as a fraction of the smaller part's bounding-box diagonal
+// (docs/tolerances.md).
+inline constexpr double kDefaultClearanceFraction = 0.05;
 
 // The tolerance the options resolve to for this assembly.
 [[nodiscard]] double resolve_tolerance(const Assembly& assembly, const ContactOptions& options);
