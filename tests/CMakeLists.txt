@@ -12,10 +12,16 @@ add_library(grasp_test_support STATIC
   support/voxels.cpp
   support/products.cpp
   support/motion_check.cpp
+  support/cad_files.cpp
 )
 target_include_directories(grasp_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(grasp_test_support PUBLIC grasp::core GTest::gtest)
 target_compile_definitions(grasp_test_support PUBLIC ${GRASP_TEST_DEFS})
+# support/cad_files.cpp writes STEP and BREP files through OpenCASCADE; its header does not
+# expose OpenCASCADE types.
+target_include_directories(grasp_test_support SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(grasp_test_support PRIVATE TKernel TKMath TKBRep TKPrim TKTopAlgo TKXSBase
+                      TKSTEP TKXCAF TKXDESTEP TKLCAF TKCAF)
 
 function(grasp_test name)
   add_executable(${name} ${ARGN})
@@ -34,6 +40,7 @@ grasp_test(grasp_geom_tests
 grasp_test(grasp_io_tests
   io/mesh_reader_test.cpp
   io/occt_reader_test.cpp
+  io/occt_bodies_test.cpp
   io/grasp_json_test.cpp
   io/step_export_test.cpp
 )

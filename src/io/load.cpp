@@ -16,15 +16,35 @@ std::string lower(std::string s) {
 }
 
 bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 }  // namespace
 
+std::optional<PartsPolicy> parse_parts_policy(std::string_view text) {
+  if (text == "auto") return PartsPolicy::automatic;
+  if (text == "components") return PartsPolicy::components;
+  if (text == "bodies") return PartsPolicy::bodies;
+  return std::nullopt;
+}
+
+std::string_view to_string(PartsPolicy policy) {
+  switch (policy) {
+    case PartsPolicy::automatic:
+      return "auto";
+    case PartsPolicy::components:
+      return "components";
+    case PartsPolicy::bodies:
+      return "bodies";
+  }
+  return "auto";
+}
+
 const std::vector<std::string>& supported_extensions() {
-  static const std::vector<std::string> extensions = {
-      ".grasp.json", ".step", ".stp", ".iges", ".igs", ".brep",
-      ".obj",        ".stl",  ".ply", ".gltf", ".glb"};
+  static const std::vector<std::string> extensions = {".grasp.json", ".step", ".stp", ".iges",
+                                                      ".igs",        ".brep", ".obj", ".stl",
+                                                      ".ply",        ".gltf", ".glb"};
   return extensions;
 }
 
@@ -49,7 +69,8 @@ LoadResult load_assembly(const std::filesystem::path& path, const LoadOptions& o
 
 void validate_mesh_part(const Part& part, const std::string& source,
                         std::vector<std::string>& warnings) {
-  if (part.mesh.triangles.empty()) throw Error(source, "part '" + part.name + "' has an empty mesh");
+  if (part.mesh.triangles.empty())
+    throw Error(source, "part '" + part.name + "' has an empty mesh");
   for (const Vec3& v : part.mesh.vertices) {
     if (!v.allFinite()) {
       throw Error(source, "part '" + part.name + "' has a non-finite (NaN or infinite) coordinate");

@@ -1,6 +1,9 @@
 // STEP (through XCAF, so assemblies keep their product names and placements), IGES and BREP.
+#include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepBndLib.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
+#include <Bnd_Box.hxx>
 #include <IGESControl_Reader.hxx>
 #include <Interface_Static.hxx>
 #include <STEPCAFControl_Reader.hxx>
@@ -9,11 +12,16 @@
 #include <TDF_LabelSequence.hxx>
 #include <TDataStd_Name.hxx>
 #include <TDocStd_Document.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_ListOfShape.hxx>
+#include <TopoDS_Compound.hxx>
 #include <TopoDS_Shape.hxx>
 #include <XCAFApp_Application.hxx>
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
 #include <algorithm>
+#include <numeric>
+#include <regex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,14 +33,29 @@
 namespace grasp::detail {
 namespace {
 
+// A component (an XCAF leaf: one product instance; for IGES and BREP the whole file) and the
+// names of its solid bodies, where the file gives them, in the order solids_of lists its solids.
 struct NamedShape {
   std::string name;
-  TopoDS_Shape shape;  // in world placement
+  TopoDS_Shape shape;                   // in world placement
+  std::vector<std::string> body_names;  // empty when the file names no bodies
 };
+
+// What CAD systems and translators call a body or product they were given no name for: the
+// entity type ("SOLID", "MANIFOLD_SOLID_BREP", XCAF's automatic "COMPOUND") or a default
+// ("Body1", "Solid 2", "Part (3)"). Such a name says nothing a designer would recognise.
+bool is_generic_name(const std::string& name) {
+  static const std::regex generic(
+      R"(^\s*(solid|body|bodies|part|shape|brep|manifold_solid_brep|compound|compsolid|shell|)"
+      R"(open_shell|closed_shell|unnamed|noname|none|component)[\s_-]*\(?\d*\)?\s*$)",
+      std::regex::icase);
+  return std::regex_match(name, generic);
+}
 
 std::string lower_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
@@ -53,10 +76,13 @@ std::string label_name(const TDF_Label& label) {
 void collect_leaves(const TDF_Label& label, const TopLoc_Location& location,
                     const std::string& instance_name, std::vector<NamedShape>& out,
                     const std::string& fallback) {
-  std::string name = instance_name.empty() ? label_name(label) : instance_name;
   // XCAF names unnamed instances after their label entry ("=>[0:1:1:3]"); that is no name.
-  if (name.rfind("=>[", 0) == 0) name = label_name(label);
-  if (name.empty()) name = fallback;
+  const auto usable = [](const std::string& n) {
+    return !n.empty() && n.rfind("=>[", 0) != 0 && !is_generic_name(n);
+  };
+  std::string name = instance_name;
+  if (!usable(name)) name = label_name(label);
+  if (!usable(name)) name = fallback;
   if (XCAFDoc_ShapeTool::IsAssembly(label)) {
     TDF_LabelSequence components;
     XCAFDoc_ShapeTool::GetComponents(label, components, false);
@@ -73,7 +99,24 @@ void collect_leaves(const TDF_Label& label, const TopLoc_Location& location,
   }
   const TopoDS_Shape shape = XCAFDoc_ShapeTool::GetShape(label);
   if (shape.IsNull()) return;
-  out.push_back({name, shape.Moved(location)});
+  // Body names: the labels of named sub-shapes (the STEP representation items' names, read with
+  // read.stepcaf.subshapes.name), matched to the product's solids.
+  TDF_LabelSequence subs;
+  XCAFDoc_ShapeTool::GetSubShapes(label, subs);
+  std::vector<std::string> body_names;
+  bool any_named = false;
+  for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next()) {
+    std::string body;
+    for (int i = 1; i <= subs.Length() && body.empty(); ++i) {
+      if (XCAFDoc_ShapeTool::GetShape(subs.Value(i)).IsSame(ex.Current())) {
+        body = label_name(subs.Value(i));
+      }
+    }
+    any_named = any_named || !body.empty();
+    body_names.push_back(std::move(body));
+  }
+  if (!any_named) body_names.clear();
+  out.push_back({name, shape.Moved(location), std::move(body_names)});
 }
 
 std::vector<NamedShape> read_step(const std::filesystem::path& path, const std::string& file,
@@ -85,6 +128,9 @@ std::vector<NamedShape> read_step(const std::filesystem::path& path, const std::
   reader.SetNameMode(true);
   reader.SetColorMode(false);
   reader.SetLayerMode(false);
+  // Body names live on the representation items (MANIFOLD_SOLID_BREP); XCAF keeps them as
+  // named sub-shape labels only when asked to.
+  Interface_Static::SetIVal("read.stepcaf.subshapes.name", 1);
   std::vector<NamedShape> leaves;
   try {
     if (reader.ReadFile(path.string().c_str()) != IFSelect_RetDone) {
@@ -117,7 +163,7 @@ std::vector<NamedShape> read_iges(const std::filesystem::path& path, const std::
     }
     reader.TransferRoots();
     if (reader.NbShapes() == 0) throw Error(file, "IGES file holds no transferable shape");
-    return {{stem, reader.OneShape()}};
+    return {{stem, reader.OneShape(), {}}};
   } catch (const Standard_Failure& e) {
     throw Error(file, std::string("IGES read failed: ") + e.GetMessageString());
   }
@@ -134,7 +180,141 @@ std::vector<NamedShape> read_brep(const std::filesystem::path& path, const std::
   } catch (const Standard_Failure& e) {
     throw Error(file, std::string("BREP read failed: ") + e.GetMessageString());
   }
-  return {{stem, shape}};
+  return {{stem, shape, {}}};
+}
+
+// Union-find over the bodies of one component.
+int find_root(std::vector<int>& parent, int i) {
+  while (parent[static_cast<std::size_t>(i)] != i) {
+    int& p = parent[static_cast<std::size_t>(i)];
+    p = parent[static_cast<std::size_t>(p)];
+    i = p;
+  }
+  return i;
+}
+
+int count_solids(const TopoDS_Shape& shape) {
+  int n = 0;
+  for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next()) ++n;
+  return n;
+}
+
+// OCCT's Boolean union of `solids`; null when it fails or does not give exactly one solid. Bodies
+// that overlap in volume or share a face fuse into one solid; bodies that are apart, or touch
+// only along an edge or at a point, stay several.
+TopoDS_Shape fuse_to_one_solid(const std::vector<TopoDS_Shape>& solids) {
+  try {
+    TopTools_ListOfShape arguments, tools;
+    arguments.Append(solids.front());
+    for (std::size_t i = 1; i < solids.size(); ++i) tools.Append(solids[i]);
+    BRepAlgoAPI_Fuse fuse;
+    fuse.SetArguments(arguments);
+    fuse.SetTools(tools);
+    fuse.SetRunParallel(false);
+    fuse.Build();
+    if (!fuse.IsDone() || fuse.HasErrors()) return {};
+    // Merge the faces the union split on one plane or cylinder, so that the part's faces are
+    // the designer's faces (contacts are found face by face).
+    fuse.SimplifyResult();
+    const TopoDS_Shape result = fuse.Shape();
+    if (count_solids(result) != 1) return {};
+    for (TopExp_Explorer ex(result, TopAbs_SOLID); ex.More(); ex.Next()) return ex.Current();
+  } catch (const Standard_Failure&) {
+  }
+  return {};
+}
+
+// Whether two bodies of one component belong to one rigid part: they interpenetrate or share a
+// face, i.e. their union is one solid. Bodies whose boxes are apart are never joined.
+bool bodies_joined(const TopoDS_Shape& a, const Bnd_Box& box_a, const TopoDS_Shape& b,
+                   const Bnd_Box& box_b) {
+  if (box_a.IsVoid() || box_b.IsVoid() || box_a.IsOut(box_b)) return false;
+  return !fuse_to_one_solid({a, b}).IsNull();
+}
+
+// The parts one component gives under `policy` (LoadOptions::parts), appended to `out` as
+// (name, shape) in the order of their first body. Grouping: the connected components of the
+// "interpenetrates or shares a face" relation among the bodies.
+void split_component(const std::string& name, const std::vector<TopoDS_Shape>& bodies,
+                     const std::vector<std::string>& body_names, PartsPolicy policy,
+                     const std::string& file,
+                     std::vector<std::pair<std::string, TopoDS_Shape>>& out,
+                     std::vector<std::string>& warnings) {
+  const int n = static_cast<int>(bodies.size());
+  if (policy == PartsPolicy::bodies || n < 2) {
+    for (const TopoDS_Shape& s : bodies) out.emplace_back(name, s);
+    return;
+  }
+  std::vector<Bnd_Box> boxes(bodies.size());
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    BRepBndLib::Add(bodies[i], boxes[i], false);
+    // Touching bodies have touching boxes; the gap only absorbs the boxes' round-off.
+    if (!boxes[i].IsVoid())
+      boxes[i].SetGap(std::max(1e-7, 1e-9 * std::sqrt(boxes[i].SquareExtent())));
+  }
+  std::vector<int> parent(bodies.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
+      if (find_root(parent, i) == find_root(parent, j)) continue;
+      if (bodies_joined(bodies[ui], boxes[ui], bodies[uj], boxes[uj])) {
+        parent[static_cast<std::size_t>(find_root(parent, j))] = find_root(parent, i);
+      }
+    }
+  }
+  std::vector<std::vector<int>> groups;
+  std::vector<int> group_of_root(bodies.size(), -1);
+  for (int i = 0; i < n; ++i) {
+    const auto r = static_cast<std::size_t>(find_root(parent, i));
+    if (group_of_root[r] < 0) {
+      group_of_root[r] = static_cast<int>(groups.size());
+      groups.emplace_back();
+    }
+    groups[static_cast<std::size_t>(group_of_root[r])].push_back(i);
+  }
+
+  // One shape per group: the body itself, else the union of its bodies; when OCCT cannot fuse
+  // them they stay together as a compound, one part all the same.
+  BRep_Builder builder;
+  const auto group_shape = [&](const std::vector<int>& group, const std::string& part_name) {
+    std::vector<TopoDS_Shape> members;
+    for (int i : group) members.push_back(bodies[static_cast<std::size_t>(i)]);
+    if (members.size() == 1) return members.front();
+    TopoDS_Shape fused = fuse_to_one_solid(members);
+    if (!fused.IsNull()) return fused;
+    warnings.push_back(file + ": part '" + part_name + "': its " + std::to_string(members.size()) +
+                       " overlapping bodies could not be fused into one solid; they are meshed "
+                       "together as one part");
+    TopoDS_Compound compound;
+    builder.MakeCompound(compound);
+    for (const TopoDS_Shape& m : members) builder.Add(compound, m);
+    return TopoDS_Shape(compound);
+  };
+
+  if (policy == PartsPolicy::components || groups.size() == 1) {
+    if (groups.size() == 1) {
+      out.emplace_back(name, group_shape(groups.front(), name));
+      return;
+    }
+    TopoDS_Compound compound;
+    builder.MakeCompound(compound);
+    for (const std::vector<int>& g : groups) builder.Add(compound, group_shape(g, name));
+    out.emplace_back(name, compound);
+    return;
+  }
+  // Separate physical parts modelled as bodies of one component: the designer's body names.
+  for (const std::vector<int>& g : groups) {
+    std::string part_name = name;
+    for (int i : g) {
+      const std::string& body = body_names[static_cast<std::size_t>(i)];
+      if (!body.empty() && body.rfind("=>[", 0) != 0 && !is_generic_name(body)) {
+        part_name = body;
+        break;
+      }
+    }
+    out.emplace_back(part_name, group_shape(g, part_name));
+  }
 }
 
 }  // namespace
@@ -156,17 +336,19 @@ LoadResult read_cad_file(const std::filesystem::path& path, const LoadOptions& o
     format = "BREP";
     leaves = read_brep(path, file, stem);
   } else {
-    throw Error(file, "not a CAD file extension '" + ext + "' (expected .step, .stp, .iges, .igs, .brep)");
+    throw Error(
+        file, "not a CAD file extension '" + ext + "' (expected .step, .stp, .iges, .igs, .brep)");
   }
 
   LoadResult result;
   result.assembly.name = stem;
   result.assembly.source = file;
-  // One part per solid; a leaf holding several solids gives them all the leaf's name and
-  // make_names_unique below numbers them (name, name-2, ...).
-  std::vector<std::pair<std::string, TopoDS_Shape>> solids;
+  std::vector<std::pair<std::string, TopoDS_Shape>> solids;  // the parts to mesh
   for (const NamedShape& leaf : leaves) {
-    for (const TopoDS_Shape& s : solids_of(leaf.shape, file, format)) solids.emplace_back(leaf.name, s);
+    std::vector<TopoDS_Shape> bodies = solids_of(leaf.shape, file, format);
+    std::vector<std::string> body_names = leaf.body_names;
+    if (body_names.size() != bodies.size()) body_names.assign(bodies.size(), {});
+    split_component(leaf.name, bodies, body_names, options.parts, file, solids, result.warnings);
   }
   for (std::size_t i = 0; i < solids.size(); ++i) {
     if (options.progress) {
@@ -176,7 +358,8 @@ LoadResult read_cad_file(const std::filesystem::path& path, const LoadOptions& o
         solid_to_part(solids[i].second, solids[i].first, file, options, result.warnings);
     if (part) result.assembly.parts.push_back(std::move(*part));
   }
-  if (result.assembly.parts.empty()) throw Error(file, "no solid with faces in the " + format + " file");
+  if (result.assembly.parts.empty())
+    throw Error(file, "no solid with faces in the " + format + " file");
   for (const std::string& r : make_names_unique(result.assembly.parts)) {
     result.warnings.push_back(file + ": duplicate part name renamed: " + r);
   }

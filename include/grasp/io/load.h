@@ -13,14 +13,33 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "grasp/model/assembly.h"
 
 namespace grasp {
 
+// What a part is in a B-rep file (STEP, IGES, BREP), whose components (XCAF leaves: a product
+// instance; for IGES and BREP the whole file) may hold several solid bodies:
+//   automatic   bodies of one component that overlap in volume or share a face (a spring's coil
+//               and legs) are fused into one rigid part named after the component; disjoint
+//               bodies (a case's top, plate and bottom) are separate parts named by their body
+//               names (the component's name where a body has none or a generic one)
+//   components  one part per component, all its bodies together, named after the component
+//   bodies      one part per solid, each named after its component (numbered: name, name-2, ...)
+// Files with one solid per component give the same parts under all three.
+enum class PartsPolicy { automatic, components, bodies };
+
+// "auto", "components", "bodies" (the command line's spelling); nullopt for anything else.
+[[nodiscard]] std::optional<PartsPolicy> parse_parts_policy(std::string_view text);
+[[nodiscard]] std::string_view to_string(PartsPolicy policy);
+
 struct LoadOptions {
+  // How the bodies of a B-rep component become parts (default: automatic).
+  PartsPolicy parts = PartsPolicy::automatic;
   // Meshing of exact (B-rep) surfaces: largest chord deviation, as a fraction of the part's
   // bounding-box diagonal (default 0.1%), and largest angle between adjacent facets (radians).
   double relative_deflection = 1e-3;
