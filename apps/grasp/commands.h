@@ -24,6 +24,7 @@ class UsageError : public std::runtime_error {
 // Options shared by the commands that read an assembly.
 struct InputArgs {
   std::string file;
+  std::string parts = "auto";  // --parts: grasp::parse_parts_policy's spelling
   bool quiet = false;
 };
 
@@ -53,7 +54,7 @@ struct PlanArgs {
   int threads = 0;
 };
 
-// The FILE argument every command takes.
+// The FILE argument every command takes, and --parts (what a part is in a B-rep file).
 void add_input_file_option(CLI::App& command, InputArgs& input);
 // A length or depth for messages: three significant digits.
 [[nodiscard]] std::string short_number(double x);

@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "commands.h"
@@ -12,6 +13,13 @@ void add_input_file_option(CLI::App& command, InputArgs& input) {
                   "Assembly file (STEP, IGES, BREP, OBJ, STL, PLY, glTF, .grasp.json) or a "
                   "directory of mesh files")
       ->required();
+  command
+      .add_option("--parts", input.parts,
+                  "STEP/IGES/BREP: what a part is. auto: a component's bodies that overlap or "
+                  "share a face are one part, disjoint bodies separate parts; components: one "
+                  "part per component; bodies: one part per solid")
+      ->type_name("auto|components|bodies")
+      ->default_str("auto");
 }
 
 std::string short_number(double x) {
@@ -23,6 +31,11 @@ std::string short_number(double x) {
 LoadResult load_with_progress(const InputArgs& input, const Console& console) {
   Progress progress(console);
   LoadOptions options;
+  const std::optional<PartsPolicy> parts = parse_parts_policy(input.parts);
+  if (!parts) {
+    throw UsageError("--parts must be auto, components or bodies, got '" + input.parts + "'");
+  }
+  options.parts = *parts;
   options.progress = [&progress](const std::string& stage, double fraction) {
     progress.update(stage.empty() ? std::string("loading") : "loading: " + stage, fraction);
   };

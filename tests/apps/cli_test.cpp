@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "support/cad_files.h"
 #include "support/files.h"
 
 extern char** environ;
@@ -247,6 +248,36 @@ TEST(CliBadInput, UsageErrorsExitTwo) {
   expect_bad_input(run_cli({"contacts", simple_assembly(), "--no-such-option"}),
                    {"--no-such-option"});
   expect_bad_input(run_cli({"contacts", simple_assembly(), "--threads", "-3"}), {"--threads"});
+}
+
+TEST(CliBadInput, UnknownPartsPolicy) {
+  for (const char* cmd : {"info", "contacts", "plan"}) {
+    SCOPED_TRACE(cmd);
+    expect_bad_input(run_cli({cmd, simple_assembly(), "--parts", "solids"}), {"--parts", "solids"});
+  }
+}
+
+// --parts on a BREP file of loose solids: [0,10]^3 and [5,15]x[0,10]^2 overlap, a third box is
+// apart. auto: the overlapping two are one part (2 parts); bodies: 3; components: 1.
+TEST(CliParts, PolicyChoosesWhatAPartIs) {
+  const TempDir dir("grasp_cli_parts");
+  const fs::path file = dir.path() / "loose.brep";
+  grasp::test::write_brep_boxes(file, {{"", {0, 0, 0}, {10, 10, 10}},
+                                       {"", {5, 0, 0}, {15, 10, 10}},
+                                       {"", {30, 0, 0}, {40, 10, 10}}});
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{}, ": 2 parts"},
+      {{"--parts", "auto"}, ": 2 parts"},
+      {{"--parts", "bodies"}, ": 3 parts"},
+      {{"--parts=components"}, ": 1 part\n"}};
+  for (const auto& [extra, expected] : cases) {
+    std::vector<std::string> args = {"info", file.string(), "--quiet"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const RunResult r = run_cli(args);
+    SCOPED_TRACE(extra.empty() ? std::string("(default)") : extra.back());
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find(expected), std::string::npos) << r.out;
+  }
 }
 
 TEST(CliBadInput, UnwritableJsonOutput) {
@@ -641,7 +672,8 @@ TEST(CliPlan, WordsInAssemblyOrder) {
             "  3. Screw screw1 into box, cargo and lid from the left (-x) (twist about x through "
             "(0, 15, 5), pitch 1).");
   expect_matches(out[4], "^  4\\. Screw screw2 into box, cargo, lid and screw1 from the left");
-  expect_matches(out[5], "^AND/OR graph: 10 nodes, 6 AND-arcs, 2 AND-trees\\. [0-9]+ SEPARABLE calls");
+  expect_matches(out[5],
+                 "^AND/OR graph: 10 nodes, 6 AND-arcs, 2 AND-trees\\. [0-9]+ SEPARABLE calls");
 }
 
 TEST(CliPlan, ThreadedPegNeedsTwists) {
@@ -655,7 +687,8 @@ TEST(CliPlan, ThreadedPegNeedsTwists) {
   EXPECT_FALSE(translations["reason"].get<std::string>().empty());
   const RunResult words = run_cli({"plan", simple_assembly(), "--motions", "translations"});
   EXPECT_EQ(words.status, 0);
-  expect_matches(words.out, "^No assembly sequence for simple: block2 and peg cannot be taken apart");
+  expect_matches(words.out,
+                 "^No assembly sequence for simple: block2 and peg cannot be taken apart");
 }
 
 TEST(CliPlan, GraphOneStopsAtTheFirstTree) {
@@ -689,8 +722,7 @@ TEST(CliPlan, DotPictureHasABoxPerNodeAndADotPerArc) {
 TEST(CliPlan, AnswersFileChangesTheGraph) {
   const TempDir dir("grasp_cli_test");
   const std::string answers = dir.file(
-      "answers.json",
-      R"([{"first": ["cargo"], "second": ["box", "lid"], "answer": "movable"}])");
+      "answers.json", R"([{"first": ["cargo"], "second": ["box", "lid"], "answer": "movable"}])");
   const nlohmann::json j = plan_json({crate(), "--path-planner", "answers=" + answers});
   EXPECT_EQ(j["counts"], nlohmann::json({{"nodes", 11}, {"arcs", 8}, {"trees", "4"}}));
   int unspecified = 0;
@@ -698,7 +730,8 @@ TEST(CliPlan, AnswersFileChangesTheGraph) {
   EXPECT_EQ(unspecified, 1);
   EXPECT_GE(j["stats"]["path_queries"].get<int>(), 1);
   // A bad answers file is bad input, named.
-  const std::string bad = dir.file("bad.json", R"([{"first": ["hat"], "second": ["box"], "answer": "movable"}])");
+  const std::string bad =
+      dir.file("bad.json", R"([{"first": ["hat"], "second": ["box"], "answer": "movable"}])");
   expect_bad_input(run_cli({"plan", crate(), "--path-planner", "answers=" + bad, "--quiet"}),
                    {"bad.json", "hat"});
 }
@@ -737,8 +770,8 @@ TEST(CliPlan, RefusesInterferingPartsByName) {
   for (const std::string& line : lines(cube)) {
     double x = 0, y = 0, z = 0;
     if (std::sscanf(line.c_str(), "v %lf %lf %lf", &x, &y, &z) == 3) {
-      shifted += "v " + std::to_string(x + 0.5) + " " + std::to_string(y) + " " +
-                 std::to_string(z) + "\n";
+      shifted +=
+          "v " + std::to_string(x + 0.5) + " " + std::to_string(y) + " " + std::to_string(z) + "\n";
     } else {
       shifted += line + "\n";
     }
