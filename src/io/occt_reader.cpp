@@ -21,6 +21,7 @@
 #include <XCAFDoc_ShapeTool.hxx>
 #include <algorithm>
 #include <numeric>
+#include <optional>
 #include <regex>
 #include <string>
 #include <utility>
@@ -193,43 +194,46 @@ int find_root(std::vector<int>& parent, int i) {
   return i;
 }
 
-int count_solids(const TopoDS_Shape& shape) {
-  int n = 0;
-  for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next()) ++n;
-  return n;
-}
-
-// OCCT's Boolean union of `solids`; null when it fails or does not give exactly one solid. Bodies
-// that overlap in volume or share a face fuse into one solid; bodies that are apart, or touch
-// only along an edge or at a point, stay several.
-TopoDS_Shape fuse_to_one_solid(const std::vector<TopoDS_Shape>& solids) {
+// OCCT's Boolean union of `solids` (faces the union split on one plane or cylinder merged
+// again); nullopt when the operation fails. Bodies that overlap in volume or share a face give
+// one solid; bodies that are apart, or touch only along an edge or at a point, stay several.
+std::optional<TopoDS_Shape> fuse(const std::vector<TopoDS_Shape>& solids) {
   try {
     TopTools_ListOfShape arguments, tools;
     arguments.Append(solids.front());
     for (std::size_t i = 1; i < solids.size(); ++i) tools.Append(solids[i]);
-    BRepAlgoAPI_Fuse fuse;
-    fuse.SetArguments(arguments);
-    fuse.SetTools(tools);
-    fuse.SetRunParallel(false);
-    fuse.Build();
-    if (!fuse.IsDone() || fuse.HasErrors()) return {};
-    // Merge the faces the union split on one plane or cylinder, so that the part's faces are
-    // the designer's faces (contacts are found face by face).
-    fuse.SimplifyResult();
-    const TopoDS_Shape result = fuse.Shape();
-    if (count_solids(result) != 1) return {};
-    for (TopExp_Explorer ex(result, TopAbs_SOLID); ex.More(); ex.Next()) return ex.Current();
+    BRepAlgoAPI_Fuse op;
+    op.SetArguments(arguments);
+    op.SetTools(tools);
+    op.SetRunParallel(false);
+    op.Build();
+    if (!op.IsDone() || op.HasErrors()) return std::nullopt;
+    // Contacts are found face by face: the part's faces should be the designer's faces.
+    op.SimplifyResult();
+    if (op.HasErrors() || op.Shape().IsNull()) return std::nullopt;
+    return op.Shape();
   } catch (const Standard_Failure&) {
+    return std::nullopt;
   }
-  return {};
+}
+
+// The one solid of `shape`, else a null shape.
+TopoDS_Shape only_solid(const TopoDS_Shape& shape) {
+  TopoDS_Shape solid;
+  int n = 0;
+  for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next(), ++n) solid = ex.Current();
+  return n == 1 ? solid : TopoDS_Shape();
 }
 
 // Whether two bodies of one component belong to one rigid part: they interpenetrate or share a
-// face, i.e. their union is one solid. Bodies whose boxes are apart are never joined.
+// face, i.e. their union is one solid. Bodies whose boxes are apart are never joined; bodies
+// whose union OCCT cannot compute are joined (they may well overlap), and the group's fusion
+// then reports the failure.
 bool bodies_joined(const TopoDS_Shape& a, const Bnd_Box& box_a, const TopoDS_Shape& b,
                    const Bnd_Box& box_b) {
   if (box_a.IsVoid() || box_b.IsVoid() || box_a.IsOut(box_b)) return false;
-  return !fuse_to_one_solid({a, b}).IsNull();
+  const std::optional<TopoDS_Shape> u = fuse({a, b});
+  return !u || !only_solid(*u).IsNull();
 }
 
 // The parts one component gives under `policy` (LoadOptions::parts), appended to `out` as
@@ -281,11 +285,12 @@ void split_component(const std::string& name, const std::vector<TopoDS_Shape>& b
     std::vector<TopoDS_Shape> members;
     for (int i : group) members.push_back(bodies[static_cast<std::size_t>(i)]);
     if (members.size() == 1) return members.front();
-    TopoDS_Shape fused = fuse_to_one_solid(members);
+    const std::optional<TopoDS_Shape> u = fuse(members);
+    const TopoDS_Shape fused = u ? only_solid(*u) : TopoDS_Shape();
     if (!fused.IsNull()) return fused;
     warnings.push_back(file + ": part '" + part_name + "': its " + std::to_string(members.size()) +
                        " overlapping bodies could not be fused into one solid; they are meshed "
-                       "together as one part");
+                       "together as one part (the bodies parts policy keeps them apart)");
     TopoDS_Compound compound;
     builder.MakeCompound(compound);
     for (const TopoDS_Shape& m : members) builder.Add(compound, m);
