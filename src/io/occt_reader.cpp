@@ -44,11 +44,13 @@ struct NamedShape {
 
 // What CAD systems and translators call a body or product they were given no name for: the
 // entity type ("SOLID", "MANIFOLD_SOLID_BREP", XCAF's automatic "COMPOUND") or a default
-// ("Body1", "Solid 2", "Part (3)"). Such a name says nothing a designer would recognise.
+// ("Body1", "Solid 2", "Body (3)"). Such a name says nothing a designer would recognise.
+// Default component names ("Part1", "Component2") are left alone: they are what the designer
+// sees in the product tree.
 bool is_generic_name(const std::string& name) {
   static const std::regex generic(
-      R"(^\s*(solid|body|bodies|part|shape|brep|manifold_solid_brep|compound|compsolid|shell|)"
-      R"(open_shell|closed_shell|unnamed|noname|none|component)[\s_-]*\(?\d*\)?\s*$)",
+      R"(^\s*(solid|body|bodies|shape|brep|manifold_solid_brep|compound|compsolid|shell|)"
+      R"(open_shell|closed_shell|unnamed|noname)[\s_-]*\(?\d*\)?\s*$)",
       std::regex::icase);
   return std::regex_match(name, generic);
 }

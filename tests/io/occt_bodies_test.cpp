@@ -144,11 +144,18 @@ TEST(OcctNames, InstanceNameWinsAndGenericNamesGiveWayToTheComponent) {
   const fs::path file = dir.path() / "widget.step";
   // A product named "SOLID" (a translator's default) under the assembly "widget", unnamed;
   // a product "pin" used as the instance "locating pin".
-  test::write_step_components(file, "widget",
-                              {{"SOLID", "", {{"", {0, 0, 0}, {10, 10, 10}}}},
-                               {"pin", "locating pin", {{"Body1", {20, 0, 0}, {30, 10, 10}}}}});
+  // A product "tray" of two disjoint bodies, "Lid" and the default-named "Body2"; a product
+  // "Part1" (a CAD system's default part name, which the designer sees in the tree).
+  test::write_step_components(
+      file, "widget",
+      {{"SOLID", "", {{"", {0, 0, 0}, {10, 10, 10}}}},
+       {"pin", "locating pin", {{"Body1", {20, 0, 0}, {30, 10, 10}}}},
+       {"tray", "", {{"Lid", {40, 0, 20}, {50, 10, 30}}, {"Body2", {40, 0, 0}, {50, 10, 10}}}},
+       {"Part1", "", {{"SOLID", {60, 0, 0}, {70, 10, 10}}}}});
   const LoadResult r = load_assembly(file);
-  EXPECT_EQ(names(r.assembly), (std::vector<std::string>{"widget", "locating pin"}));
+  EXPECT_EQ(names(r.assembly),
+            (std::vector<std::string>{"widget", "locating pin", "Lid", "tray", "Part1"}));
+  EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
 }
 
 TEST(OcctBodyGroups, LooseBrepSolidsFollowAuto) {
