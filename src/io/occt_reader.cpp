@@ -1,4 +1,10 @@
 // STEP (through XCAF, so assemblies keep their product names and placements), IGES and BREP.
+// A component (an XCAF leaf; an IGES or BREP file) may hold several solid bodies; which of them
+// form one part is LoadOptions::parts (docs/cli.md, "Input formats"), and the part names are the
+// component's, or the bodies' where a component splits into several parts.
+// Cost: meshing is linear in faces; under `auto`/`components` every pair of one component's
+// bodies whose boxes touch costs one Boolean union, so a component of n touching bodies costs
+// O(n^2) unions.
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepTools.hxx>
