@@ -51,6 +51,7 @@ struct PlanArgs {
   std::optional<std::string> dot;
   bool allow_interference = false;
   int threads = 0;
+  std::optional<std::string> up;  // unset: the file's up axis (glTF: +y), else +z
 };
 
 // The FILE argument every command takes.

@@ -98,6 +98,10 @@ void add_plan_command(CLI::App& app, PlanArgs& args) {
       ->type_name("OUT");
   cmd->add_option("--dot", args.dot, "Write the AND/OR graph as Graphviz DOT to OUT")
       ->type_name("OUT");
+  cmd->add_option("--up", args.up,
+                  "The world axis that points up in the words (\"from above\"): +x, -x, +y, -y, "
+                  "+z, -z (default: the file's, +y for glTF/GLB, else +z)")
+      ->type_name("AXIS");
   cmd->add_flag("--allow-interference", args.allow_interference,
                 "Plan even when parts interpenetrate (they are reported as warnings)");
   cmd->add_option("--threads", args.threads,
@@ -121,6 +125,14 @@ int run_plan(const PlanArgs& args, const Console& console) {
   request.graph = parse_graph_mode(args.graph);
   request.decompose.connected = !args.no_connected;
   if (args.tolerance) request.tolerance = *args.tolerance;
+  std::optional<UpAxis> up;
+  if (args.up) {
+    try {
+      up = parse_up_axis(*args.up);
+    } catch (const Error& e) {
+      throw UsageError(std::string("--up: ") + e.what());
+    }
+  }
   Output json = open_output(args.json, true, "json");
   Output dot = open_output(args.dot, false, "dot");
   if (dot.to_stdout) throw UsageError("--dot needs a file name");
@@ -167,7 +179,7 @@ int run_plan(const PlanArgs& args, const Console& console) {
   if (result.status == ExpandStatus::interrupted)
     console.warning("planning interrupted: the graph below is partial");
 
-  const PlanReportContext context{request.method, request.separable.motions, an.seconds};
+  const PlanReportContext context{request.method, request.separable.motions, an.seconds, up};
   if (json.to_stdout || json.file.is_open())
     write_output(json, dump_json(plan_json(assembly, result, context)));
   if (dot.file.is_open()) {
@@ -176,7 +188,7 @@ int run_plan(const PlanArgs& args, const Console& console) {
     write_output(dot, d.str());
   }
   std::ostringstream words;
-  write_plan_text(words, assembly, result);
+  write_plan_text(words, assembly, result, context);
   if (json.to_stdout) {
     if (!console.quiet()) std::cerr << words.str() << std::flush;
   } else {

@@ -293,7 +293,7 @@ LoadResult read_grasp_json(const std::filesystem::path& path, const LoadOptions&
   } depth_guard;
 
   const Where top{&file, "", ""};
-  expect_object(doc, top, {"name", "units", "description", "parts", "threads", "fixed"});
+  expect_object(doc, top, {"name", "units", "up", "description", "parts", "threads", "fixed"});
   LoadResult result;
   Assembly& assembly = result.assembly;
   assembly.source = file;
@@ -301,6 +301,16 @@ LoadResult read_grasp_json(const std::filesystem::path& path, const LoadOptions&
   if (assembly.name.empty()) top.at("name").fail("the assembly name must not be empty");
   if (const json* u = optional(doc, "units")) string(*u, top.at("units"));
   if (const json* d = optional(doc, "description")) string(*d, top.at("description"));
+  // Only this file's own "up" counts: a referenced file's (a glTF's +y) is in that file's frame,
+  // which the part's pose may turn.
+  if (const json* u = optional(doc, "up")) {
+    const std::string name = string(*u, top.at("up"));
+    try {
+      assembly.up = parse_up_axis(name);
+    } catch (const Error& e) {
+      top.at("up").fail(e.what());
+    }
+  }
 
   const json& parts = array(required(doc, "parts", top), top.at("parts"));
   if (parts.empty()) top.at("parts").fail("an assembly needs at least one part");

@@ -4,8 +4,8 @@
 //
 // OBJ is read here rather than through Assimp because Assimp 5.2 cuts object names at the first
 // blank ("o left bracket" becomes "left"), files the faces of a re-opened object under whatever
-// group came last, and stores coordinates as float; part names are a contract (docs/design.md) and a
-// face in the wrong part is a wrong blocking graph. Every reader yields raw parts in world
+// group came last, and stores coordinates as float; part names are a contract (docs/design.md) and
+// a face in the wrong part is a wrong blocking graph. Every reader yields raw parts in world
 // coordinates; finish() welds them, validates them and derives their planar faces.
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -21,6 +21,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -49,6 +50,19 @@ struct RawPart {
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
+}
+
+bool is_gltf_extension(const fs::path& path) {
+  const std::string ext = lower(path.extension().string());
+  return ext == ".gltf" || ext == ".glb";
+}
+
+// glTF is y-up by its specification (glTF 2.0 §3.4, "Coordinate System and Units"), and Assimp
+// keeps the file's coordinates; the other mesh formats say nothing about up.
+std::optional<UpAxis> declared_up(const std::vector<fs::path>& files) {
+  if (files.empty() || !std::all_of(files.begin(), files.end(), is_gltf_extension))
+    return std::nullopt;
+  return UpAxis::plus_y;
 }
 
 bool is_mesh_extension(const fs::path& path) {
@@ -432,7 +446,8 @@ std::vector<RawPart> read_raw(const fs::path& path) {
 
 // Welds, validates and names the raw parts and derives their planar faces.
 LoadResult finish(std::vector<RawPart> raw, const fs::path& source, std::string assembly_name,
-                  const LoadOptions& options, std::vector<std::string> warnings) {
+                  std::optional<UpAxis> up, const LoadOptions& options,
+                  std::vector<std::string> warnings) {
   const std::string file = source.string();
   Box3 box;
   for (const RawPart& p : raw) {
@@ -451,6 +466,7 @@ LoadResult finish(std::vector<RawPart> raw, const fs::path& source, std::string 
   Assembly& assembly = result.assembly;
   assembly.name = std::move(assembly_name);
   assembly.source = file;
+  assembly.up = up;
   for (RawPart& p : raw) {
     Part part;
     part.name = std::move(p.name);
@@ -476,7 +492,7 @@ LoadResult finish(std::vector<RawPart> raw, const fs::path& source, std::string 
 }  // namespace
 
 LoadResult read_mesh_file(const fs::path& path, const LoadOptions& options) {
-  return finish(read_raw(path), path, path.stem().string(), options, {});
+  return finish(read_raw(path), path, path.stem().string(), declared_up({path}), options, {});
 }
 
 LoadResult read_mesh_directory(const fs::path& dir, const LoadOptions& options) {
@@ -511,7 +527,9 @@ LoadResult read_mesh_directory(const fs::path& dir, const LoadOptions& options) 
   }
   // "parts/" names the assembly "parts", as "parts" does.
   const fs::path trimmed = dir.filename().empty() ? dir.parent_path() : dir;
-  return finish(std::move(parts), dir, trimmed.filename().string(), options, std::move(warnings));
+  // A directory of glTF files only is y-up; a mixed one declares nothing.
+  return finish(std::move(parts), dir, trimmed.filename().string(), declared_up(files), options,
+                std::move(warnings));
 }
 
 }  // namespace grasp::detail

@@ -28,6 +28,49 @@ FixedKind parse_fixed_kind(std::string_view name) {
               "' (expected 'glued', 'press-fit' or 'welded')");
 }
 
+namespace {
+constexpr UpAxis kUpAxes[] = {UpAxis::plus_x,  UpAxis::minus_x, UpAxis::plus_y,
+                              UpAxis::minus_y, UpAxis::plus_z,  UpAxis::minus_z};
+}  // namespace
+
+std::string_view to_string(UpAxis up) {
+  switch (up) {
+    case UpAxis::plus_x:
+      return "+x";
+    case UpAxis::minus_x:
+      return "-x";
+    case UpAxis::plus_y:
+      return "+y";
+    case UpAxis::minus_y:
+      return "-y";
+    case UpAxis::plus_z:
+      return "+z";
+    case UpAxis::minus_z:
+      return "-z";
+  }
+  return "?";
+}
+
+UpAxis parse_up_axis(std::string_view name) {
+  for (UpAxis up : kUpAxes) {
+    const std::string_view full = to_string(up);
+    // A bare letter is the positive axis: "y" is "+y".
+    if (name == full || (full[0] == '+' && name == full.substr(1))) return up;
+  }
+  std::string known;
+  for (UpAxis up : kUpAxes)
+    known += std::string(known.empty() ? "" : ", ") + "'" + std::string(to_string(up)) + "'";
+  throw Error("unknown up axis '" + std::string(name) + "' (expected one of " + known +
+              "; 'x', 'y', 'z' mean '+x', '+y', '+z')");
+}
+
+Vec3 up_vector(UpAxis up) {
+  const int index = static_cast<int>(up);  // plus_x, minus_x, plus_y, ... in pairs
+  Vec3 v = Vec3::Zero();
+  v[index / 2] = index % 2 == 0 ? 1.0 : -1.0;
+  return v;
+}
+
 Box3 Assembly::bounding_box() const {
   Box3 b;
   for (const Part& p : parts) b.extend(p.mesh.bounding_box());

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,13 +51,27 @@ std::string along(const Vec3& d) {
   return std::string("along ") + (d[k] > 0 ? "+" : "-") + "xyz"[k];
 }
 
-// Where something arrives from when it travels along -d: "from above" for d = +z.
-std::string from_side(const Vec3& d) {
+// Where something arrives from when it travels along -d: "from above" for d = up. The other
+// words name a viewer standing in front (docs/cli.md "Words and the up axis"): right is +x,
+// or +y when up lies along x; back = up x right, so (right, back, up) is right-handed, as
+// (+x, +y, +z) is for +z up. For +z up the words are those GRASP always printed ("from above",
+// "from the left (-x)"); for any other up axis each names its world axis in parentheses.
+std::string from_side(const Vec3& d, UpAxis up_axis) {
   const int k = axis_of(d);
   if (k < 0) return "from direction " + text_vec(d, 1.0);
-  static const char* const plus[] = {"from the right (+x)", "from the back (+y)", "from above"};
-  static const char* const minus[] = {"from the left (-x)", "from the front (-y)", "from below"};
-  return d[k] > 0 ? plus[k] : minus[k];
+  const Vec3 up = up_vector(up_axis);
+  const Vec3 right = std::abs(up.x()) > 0.5 ? Vec3(0, 1, 0) : Vec3(1, 0, 0);
+  const Vec3 back = up.cross(right);
+  Vec3 e = Vec3::Zero();
+  e[k] = d[k] > 0 ? 1.0 : -1.0;
+  const std::string axis = std::string(d[k] > 0 ? "+" : "-") + "xyz"[k];
+  const std::string named = " (" + axis + ")";
+  const std::string vertical = up_axis == UpAxis::plus_z ? "" : named;
+  if (e.dot(up) > 0.5) return "from above" + vertical;
+  if (e.dot(up) < -0.5) return "from below" + vertical;
+  if (e.dot(right) > 0.5) return "from the right" + named;
+  if (e.dot(right) < -0.5) return "from the left" + named;
+  return (e.dot(back) > 0.5 ? "from the back" : "from the front") + named;
 }
 
 // "x" for a line parallel to x, else the direction.
@@ -145,6 +160,7 @@ ordered_json plan_json(const Assembly& assembly, const PlanResult& r,
   j["parts"] = std::move(parts);
   j["method"] = std::string(to_string(context.method));
   j["motions"] = std::string(to_string(context.motions));
+  j["up"] = std::string(to_string(report_up_axis(assembly, context)));
   ordered_json nodes = ordered_json::array();
   for (int i = 0; i < r.graph.node_count(); ++i) nodes.push_back(indices(r.graph.node(i)));
   ordered_json arcs = ordered_json::array();
@@ -195,21 +211,27 @@ ordered_json plan_json(const Assembly& assembly, const PlanResult& r,
   return j;
 }
 
-std::string describe_assembly_step(const Assembly& a, const Operation& op) {
+UpAxis report_up_axis(const Assembly& assembly, const PlanReportContext& context) {
+  return context.up.value_or(assembly.up.value_or(UpAxis::plus_z));
+}
+
+std::string describe_assembly_step(const Assembly& a, const Operation& op,
+                                   std::optional<UpAxis> up_choice) {
   const double scale = output_scale(a);
+  const UpAxis up = up_choice.value_or(a.up.value_or(UpAxis::plus_z));
   const std::string m = names(a, op.moving), s = names(a, op.still);
   const Motion& mo = op.motion;
   switch (mo.type) {
     case MotionType::translation:
       // Removal along d: it arrives from side d, travelling along -d.
-      return "Add " + m + " to " + s + " " + from_side(mo.direction) + " (translation " +
+      return "Add " + m + " to " + s + " " + from_side(mo.direction, up) + " (translation " +
              along(-mo.direction) + ")";
     case MotionType::twist:
-      return "Screw " + m + " into " + s + " " + from_side(mo.axis) + " (twist about " +
+      return "Screw " + m + " into " + s + " " + from_side(mo.axis, up) + " (twist about " +
              line_name(mo.axis) + " through " + text_vec(mo.axis_point, scale) + ", pitch " +
              text_number(std::abs(mo.pitch), scale) + (mo.pitch < 0 ? ", left-hand" : "") + ")";
     case MotionType::rotation:
-      return "Bring " + m + " to " + s + " " + from_side(mo.exit) + ", then turn it " +
+      return "Bring " + m + " to " + s + " " + from_side(mo.exit, up) + ", then turn it " +
              degrees(mo.angle) + " into place (rotation about " + line_name(mo.axis) + " through " +
              text_vec(mo.axis_point, scale) + ")";
     case MotionType::path:
@@ -221,7 +243,9 @@ std::string describe_assembly_step(const Assembly& a, const Operation& op) {
   return "";
 }
 
-void write_plan_text(std::ostream& out, const Assembly& a, const PlanResult& r) {
+void write_plan_text(std::ostream& out, const Assembly& a, const PlanResult& r,
+                     const PlanReportContext& context) {
+  const UpAxis up = report_up_axis(a, context);
   if (r.sequence.empty()) {
     out << "No assembly sequence for " << a.name << ": "
         << (r.reason.empty() ? "a single part needs no assembly" : r.reason) << ".\n";
@@ -230,7 +254,7 @@ void write_plan_text(std::ostream& out, const Assembly& a, const PlanResult& r) 
         << r.sequence.size() << " steps):\n";
     int step = 1;
     for (auto it = r.sequence.rbegin(); it != r.sequence.rend(); ++it)
-      out << "  " << step++ << ". " << describe_assembly_step(a, *it) << ".\n";
+      out << "  " << step++ << ". " << describe_assembly_step(a, *it, up) << ".\n";
   }
   const PlanStats& s = r.stats;
   out << "AND/OR graph: " << r.graph.node_count() << " nodes, " << r.graph.arc_count()

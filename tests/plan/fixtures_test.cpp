@@ -99,6 +99,9 @@ TEST_P(PlanFixture, SameGraphAndSequenceAsBefore) {
   // Through the JSON writer and back, as the fixture was made.
   ordered_json got = ordered_json::parse(dump_json(plan_json(a, r, {})));
   got.erase("stats");
+  // "up" came after the fixtures were recorded; no bundled example declares an up axis.
+  EXPECT_EQ(got["up"], "+z");
+  got.erase("up");
   if (digest) {
     const std::string g = got["graph"].dump();
     EXPECT_EQ(g.size(), want["graph"]["bytes"].get<std::size_t>());

@@ -53,9 +53,24 @@ struct FixedPair {
   FixedKind kind = FixedKind::glued;
 };
 
+// Which world axis points up, for the plan in words (`grasp plan --up`; docs/cli.md "Words
+// and the up axis"). The geometry never depends on it.
+enum class UpAxis { plus_x, minus_x, plus_y, minus_y, plus_z, minus_z };
+// "+x", "-x", "+y", "-y", "+z", "-z".
+[[nodiscard]] std::string_view to_string(UpAxis up);
+// "+x" ... "-z", and "x", "y", "z" for the positive axes; throws grasp::Error naming the
+// choices otherwise.
+[[nodiscard]] UpAxis parse_up_axis(std::string_view name);
+// The unit vector along the axis ((0, 1, 0) for +y).
+[[nodiscard]] Vec3 up_vector(UpAxis up);
+
 struct Assembly {
   std::string name;
   std::string source;  // file it was read from, for messages
+  // The up axis the file declares: +y for glTF/GLB (the glTF 2.0 specification, §3.4
+  // "Coordinate System and Units"), a .grasp.json's "up" field; unset when the format says
+  // nothing (reports then take +z).
+  std::optional<UpAxis> up;
   std::vector<Part> parts;
   std::vector<ThreadDeclaration> threads;
   std::vector<FixedPair> fixed;

@@ -1,5 +1,5 @@
-// Writers for a planning result (`grasp plan`): the JSON of docs/design.md ("plan --json"), the plan
-// in words in assembly order, and Graphviz DOT of the AND/OR graph in the manner of the
+// Writers for a planning result (`grasp plan`): the JSON of docs/design.md ("plan --json"), the
+// plan in words in assembly order, and Graphviz DOT of the AND/OR graph in the manner of the
 // thesis' fig. 2.13 (subassemblies as boxes, each AND-arc a dot joining a node to its two
 // children). A liaison-state view (states = sets of established liaisons) is the other
 // classical picture; the AND/OR graph holds the same information and is what the thesis draws.
@@ -11,6 +11,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -24,9 +25,15 @@ struct PlanReportContext {
   Method method = Method::generate_test;
   MotionModel motions = MotionModel::hybrid;
   double contact_seconds = 0.0;  // time spent finding the contacts (reported in stats)
+  // The up axis of the words ("from above" is the side up points to). Unset: the one the file
+  // declares (Assembly::up; +y for glTF), else +z. Changes the words and the JSON's "up" only.
+  std::optional<UpAxis> up;
 };
 
-// {"assembly", "parts", "method", "motions", "graph": {"nodes", "arcs"}, "counts": {"nodes",
+// The up axis the report uses: context.up, else assembly.up, else +z.
+[[nodiscard]] UpAxis report_up_axis(const Assembly& assembly, const PlanReportContext& context);
+
+// {"assembly", "parts", "method", "motions", "up", "graph": {"nodes", "arcs"}, "counts": {"nodes",
 // "arcs", "trees"}, "sequence", ["reason"], ["warnings"], "stats"} as docs/design.md specifies;
 // lengths tidied to the assembly's scale.
 [[nodiscard]] nlohmann::ordered_json plan_json(const Assembly& assembly, const PlanResult& result,
@@ -36,9 +43,13 @@ struct PlanReportContext {
 
 // The sequence in assembly order ("1. Place cargo into box from above (translation along −z)."),
 // then a summary line with the graph's size; or the reason no sequence exists.
-void write_plan_text(std::ostream& out, const Assembly& assembly, const PlanResult& result);
-// One assembly step in words (the reverse of disassembly operation `op`), without numbering.
-[[nodiscard]] std::string describe_assembly_step(const Assembly& assembly, const Operation& op);
+// Sides are named for report_up_axis(assembly, context).
+void write_plan_text(std::ostream& out, const Assembly& assembly, const PlanResult& result,
+                     const PlanReportContext& context = {});
+// One assembly step in words (the reverse of disassembly operation `op`), without numbering;
+// `up` unset: assembly.up, else +z.
+[[nodiscard]] std::string describe_assembly_step(const Assembly& assembly, const Operation& op,
+                                                 std::optional<UpAxis> up = std::nullopt);
 
 void write_plan_dot(std::ostream& out, const Assembly& assembly, const AndOrGraph& graph);
 
