@@ -30,6 +30,7 @@ grasp_test(grasp_geom_tests
   model/part_set_test.cpp
   model/twist_test.cpp
   model/motion_test.cpp
+  model/assembly_test.cpp
 )
 grasp_test(grasp_io_tests
   io/mesh_reader_test.cpp
@@ -46,6 +47,9 @@ grasp_test(grasp_contact_tests
   contact/symmetry_test.cpp
   contact/examples_test.cpp
   contact/csg_contacts_test.cpp
+)
+grasp_test(grasp_report_tests
+  report/plan_report_test.cpp
 )
 grasp_test(grasp_cli_tests
   apps/cli_test.cpp

@@ -641,7 +641,8 @@ TEST(CliPlan, WordsInAssemblyOrder) {
             "  3. Screw screw1 into box, cargo and lid from the left (-x) (twist about x through "
             "(0, 15, 5), pitch 1).");
   expect_matches(out[4], "^  4\\. Screw screw2 into box, cargo, lid and screw1 from the left");
-  expect_matches(out[5], "^AND/OR graph: 10 nodes, 6 AND-arcs, 2 AND-trees\\. [0-9]+ SEPARABLE calls");
+  expect_matches(out[5],
+                 "^AND/OR graph: 10 nodes, 6 AND-arcs, 2 AND-trees\\. [0-9]+ SEPARABLE calls");
 }
 
 TEST(CliPlan, ThreadedPegNeedsTwists) {
@@ -655,7 +656,8 @@ TEST(CliPlan, ThreadedPegNeedsTwists) {
   EXPECT_FALSE(translations["reason"].get<std::string>().empty());
   const RunResult words = run_cli({"plan", simple_assembly(), "--motions", "translations"});
   EXPECT_EQ(words.status, 0);
-  expect_matches(words.out, "^No assembly sequence for simple: block2 and peg cannot be taken apart");
+  expect_matches(words.out,
+                 "^No assembly sequence for simple: block2 and peg cannot be taken apart");
 }
 
 TEST(CliPlan, GraphOneStopsAtTheFirstTree) {
@@ -689,8 +691,7 @@ TEST(CliPlan, DotPictureHasABoxPerNodeAndADotPerArc) {
 TEST(CliPlan, AnswersFileChangesTheGraph) {
   const TempDir dir("grasp_cli_test");
   const std::string answers = dir.file(
-      "answers.json",
-      R"([{"first": ["cargo"], "second": ["box", "lid"], "answer": "movable"}])");
+      "answers.json", R"([{"first": ["cargo"], "second": ["box", "lid"], "answer": "movable"}])");
   const nlohmann::json j = plan_json({crate(), "--path-planner", "answers=" + answers});
   EXPECT_EQ(j["counts"], nlohmann::json({{"nodes", 11}, {"arcs", 8}, {"trees", "4"}}));
   int unspecified = 0;
@@ -698,7 +699,8 @@ TEST(CliPlan, AnswersFileChangesTheGraph) {
   EXPECT_EQ(unspecified, 1);
   EXPECT_GE(j["stats"]["path_queries"].get<int>(), 1);
   // A bad answers file is bad input, named.
-  const std::string bad = dir.file("bad.json", R"([{"first": ["hat"], "second": ["box"], "answer": "movable"}])");
+  const std::string bad =
+      dir.file("bad.json", R"([{"first": ["hat"], "second": ["box"], "answer": "movable"}])");
   expect_bad_input(run_cli({"plan", crate(), "--path-planner", "answers=" + bad, "--quiet"}),
                    {"bad.json", "hat"});
 }
@@ -737,8 +739,8 @@ TEST(CliPlan, RefusesInterferingPartsByName) {
   for (const std::string& line : lines(cube)) {
     double x = 0, y = 0, z = 0;
     if (std::sscanf(line.c_str(), "v %lf %lf %lf", &x, &y, &z) == 3) {
-      shifted += "v " + std::to_string(x + 0.5) + " " + std::to_string(y) + " " +
-                 std::to_string(z) + "\n";
+      shifted +=
+          "v " + std::to_string(x + 0.5) + " " + std::to_string(y) + " " + std::to_string(z) + "\n";
     } else {
       shifted += line + "\n";
     }
@@ -794,6 +796,101 @@ TEST(CliPlan, DeterministicJsonApartFromTimes) {
   a.erase("stats");
   b.erase("stats");
   EXPECT_EQ(a.dump(), b.dump());
+}
+
+// ---- grasp plan --up (docs/cli.md "Words and the up axis") -------------------------------------
+
+std::string stacked_y() {
+  return (fs::path(GRASP_TEST_DATA_DIR) / "mesh" / "stacked_y.gltf").string();
+}
+
+// The words without the summary line's time ("..., 0.005 s.").
+std::vector<std::string> words_without_time(const RunResult& r) {
+  EXPECT_EQ(r.status, 0) << r.err;
+  std::vector<std::string> out = lines(r.out);
+  if (!out.empty()) out.back() = std::regex_replace(out.back(), std::regex("[^ ]+ s\\.$"), "T s.");
+  return out;
+}
+
+// The crate's four removals are all along -x (README): with +y up, +x is still "right", so the
+// words stay; with -x up the open left side is the top, and every part comes from above.
+TEST(CliPlan, UpChangesTheCratesWords) {
+  const std::vector<std::string> plain = words_without_time(run_cli({"plan", crate(), "--quiet"}));
+  ASSERT_EQ(plain.size(), 6U);
+  EXPECT_EQ(plain[1], "  1. Add cargo to box from the left (-x) (translation along +x).");
+  EXPECT_EQ(words_without_time(run_cli({"plan", crate(), "--up", "+z", "--quiet"})), plain);
+  EXPECT_EQ(words_without_time(run_cli({"plan", crate(), "--up", "z", "--quiet"})), plain);
+  EXPECT_EQ(words_without_time(run_cli({"plan", crate(), "--up", "+y", "--quiet"})), plain);
+  const std::vector<std::string> minus_x =
+      words_without_time(run_cli({"plan", crate(), "--up", "-x", "--quiet"}));
+  const std::vector<std::string> want = {
+      plain[0],
+      "  1. Add cargo to box from above (-x) (translation along +x).",
+      "  2. Add lid to box and cargo from above (-x) (translation along +x).",
+      "  3. Screw screw1 into box, cargo and lid from above (-x) (twist about x through "
+      "(0, 15, 5), pitch 1).",
+      "  4. Screw screw2 into box, cargo, lid and screw1 from above (-x) (twist about x through "
+      "(0, 45, 5), pitch 1).",
+      plain[5]};
+  EXPECT_EQ(minus_x, want);
+  // +x up turns the same side into the bottom.
+  const std::vector<std::string> plus_x =
+      words_without_time(run_cli({"plan", crate(), "--up", "+x", "--quiet"}));
+  ASSERT_EQ(plus_x.size(), 6U);
+  EXPECT_EQ(plus_x[1], "  1. Add cargo to box from below (-x) (translation along +x).");
+}
+
+// --up changes nothing but the words and "up": the same graph, counts and sequence.
+TEST(CliPlan, UpChangesOnlyTheUpKeyOfTheJson) {
+  nlohmann::json plain = plan_json({crate()});
+  EXPECT_EQ(plain["up"], "+z");  // a .grasp.json that declares nothing: +z
+  plain.erase("stats");
+  plain.erase("up");
+  for (const char* up : {"+z", "+y", "-x", "-z"}) {
+    nlohmann::json j = plan_json({crate(), "--up", up});
+    EXPECT_EQ(j["up"], up);
+    j.erase("stats");
+    j.erase("up");
+    EXPECT_EQ(j.dump(), plain.dump()) << up;
+  }
+}
+
+// Two unit cubes stacked along +y in a glTF file, which is y-up: "top" comes off along +y, so it
+// is added from above; with --up +z, +y is the back.
+TEST(CliPlan, GltfIsYUpUnlessUpSaysOtherwise) {
+  const std::vector<std::string> plain =
+      words_without_time(run_cli({"plan", stacked_y(), "--quiet"}));
+  ASSERT_EQ(plain.size(), 3U);
+  EXPECT_EQ(plain[0], "Assembly sequence for stacked_y (2 parts, 1 steps):");
+  EXPECT_EQ(plain[1], "  1. Add top to bottom from above (+y) (translation along -y).");
+  EXPECT_EQ(words_without_time(run_cli({"plan", stacked_y(), "--up", "y", "--quiet"})), plain);
+  const std::vector<std::string> z_up =
+      words_without_time(run_cli({"plan", stacked_y(), "--up", "+z", "--quiet"}));
+  ASSERT_EQ(z_up.size(), 3U);
+  EXPECT_EQ(z_up[1], "  1. Add top to bottom from the back (+y) (translation along -y).");
+  EXPECT_EQ(z_up[2], plain[2]);
+  nlohmann::json y = plan_json({stacked_y()});
+  nlohmann::json z = plan_json({stacked_y(), "--up", "+z"});
+  EXPECT_EQ(y["up"], "+y");
+  EXPECT_EQ(z["up"], "+z");
+  ASSERT_EQ(y["sequence"].size(), 1U);
+  EXPECT_EQ(y["sequence"][0]["moving"], nlohmann::json({1}));
+  EXPECT_EQ(y["sequence"][0]["motion"]["direction"], nlohmann::json({0, 1, 0}));
+  for (nlohmann::json* j : {&y, &z}) {
+    j->erase("stats");
+    j->erase("up");
+  }
+  EXPECT_EQ(y.dump(), z.dump());
+}
+
+TEST(CliPlan, BadUpIsAUsageError) {
+  for (const char* bad : {"north", "Y", "+w", ""}) {
+    expect_bad_input(
+        run_cli({"plan", crate(), "--up", bad, "--quiet"}),
+        {"--up", "'" + std::string(bad) + "'", "'+x'", "'-x'", "'+y'", "'-y'", "'+z'", "'-z'"});
+  }
+  const RunResult help = run_cli({"plan", "--help"});
+  EXPECT_NE(help.out.find("--up"), std::string::npos) << help.out;
 }
 
 }  // namespace

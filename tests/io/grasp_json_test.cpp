@@ -13,6 +13,7 @@
 #include "grasp/geom/mesh.h"
 #include "grasp/io/load.h"
 #include "grasp/model/error.h"
+#include "support/files.h"
 
 namespace grasp {
 namespace {
@@ -468,6 +469,32 @@ TEST(GraspJson, FileParts) {
   ASSERT_EQ(a.threads.size(), 1u);  // the nested file's thread, turned with its part
   EXPECT_NEAR((a.threads[0].point - Vec3(0, 20, 20)).norm(), 0.0, 1e-9);
   check_part(peg);
+}
+
+// The optional "up" (docs/grasp-json.md): read with the library's parser; only the file's own
+// declaration counts, not that of a file it refers to.
+TEST(GraspJson, UpAxisIsOptional) {
+  const grasp::test::TempDir dir("grasp_json_test");
+  const auto with_up = [&](const std::string& up_field) {
+    return dir.file("up.grasp.json", "{\"name\": \"u\", " + up_field +
+                                         "\"parts\": [{\"name\": \"a\", \"shape\": "
+                                         "{\"type\": \"box\", \"size\": [1, 1, 1]}}]}");
+  };
+  EXPECT_FALSE(load_assembly(with_up("")).assembly.up.has_value());
+  EXPECT_EQ(load_assembly(with_up("\"up\": \"+y\", ")).assembly.up, UpAxis::plus_y);
+  EXPECT_EQ(load_assembly(with_up("\"up\": \"-x\", ")).assembly.up, UpAxis::minus_x);
+  EXPECT_EQ(load_assembly(with_up("\"up\": \"z\", ")).assembly.up, UpAxis::plus_z);
+  const std::string bad = message_of(with_up("\"up\": \"north\", "));
+  for (const char* fragment : {"up.grasp.json", "unknown up axis 'north'", "'+y'", "at /up"})
+    EXPECT_NE(bad.find(fragment), std::string::npos) << bad;
+  const std::string number = message_of(with_up("\"up\": 1, "));
+  EXPECT_NE(number.find("at /up"), std::string::npos) << number;
+  // A glTF part is y-up in its own file; the .grasp.json that places it declares nothing.
+  const std::string gltf = (fs::path(GRASP_TEST_DATA_DIR) / "mesh" / "stacked_y.gltf").string();
+  const std::string outer =
+      dir.file("outer.grasp.json",
+               "{\"name\": \"o\", \"parts\": [{\"name\": \"s\", \"file\": \"" + gltf + "\"}]}");
+  EXPECT_FALSE(load_assembly(outer).assembly.up.has_value());
 }
 
 struct BadCase {

@@ -17,6 +17,7 @@
 #include "grasp/geom/mesh.h"
 #include "grasp/io/load.h"
 #include "grasp/model/error.h"
+#include "support/files.h"
 
 namespace grasp {
 namespace {
@@ -326,6 +327,26 @@ TEST(MeshReader, GltfNodeTransformsAreComposed) {
     EXPECT_EQ(p.faces.size(), 6u) << p.name;
   }
   EXPECT_TRUE(r.warnings.empty());
+}
+
+// glTF is y-up by its specification (§3.4); OBJ, STL and PLY say nothing about up.
+TEST(MeshReader, GltfDeclaresYUpAndOtherFormatsNothing) {
+  const LoadResult stacked = load("stacked_y.gltf");
+  EXPECT_EQ(stacked.assembly.up, UpAxis::plus_y);
+  EXPECT_EQ(names(stacked.assembly), (std::vector<std::string>{"bottom", "top"}));
+  // "top" sits on "bottom" along +y: the unit cube moved by (0, 1, 0).
+  expect_box(stacked.assembly.parts[1].mesh.bounding_box(), {0, 1, 0}, {1, 2, 1});
+  EXPECT_EQ(load("nodes.gltf").assembly.up, UpAxis::plus_y);
+  for (const char* file : {"cube.obj", "cube_ascii.stl", "block.ply"})
+    EXPECT_FALSE(load(file).assembly.up.has_value()) << file;
+  // A directory declares y-up only when all its files are glTF; dir/ mixes OBJ, STL and PLY.
+  EXPECT_FALSE(load("dir").assembly.up.has_value());
+  const grasp::test::TempDir tmp("grasp_mesh_test");
+  fs::copy_file(kMeshDir + "stacked_y.gltf", tmp.path() / "a.gltf");
+  fs::copy_file(kMeshDir + "nodes.gltf", tmp.path() / "b.gltf");
+  EXPECT_EQ(load_assembly(tmp.path()).assembly.up, UpAxis::plus_y);
+  fs::copy_file(kMeshDir + "cube.obj", tmp.path() / "c.obj");
+  EXPECT_FALSE(load_assembly(tmp.path()).assembly.up.has_value());
 }
 
 TEST(MeshReader, DuplicateNamesAreRenamedWithAWarning) {

@@ -242,6 +242,9 @@ def main():
     write('nodes.gltf', gltf(nodes, [0, 1, 3], *unit, 'unit cube'))
     nodes = [{'name': 'peg', 'mesh': 0}, {'name': 'peg', 'mesh': 0, 'translation': [3, 0, 0]}]
     write('duplicates.gltf', gltf(nodes, [0, 1], *unit, 'cube'))
+    # Two unit cubes stacked along +y, glTF's up: "top" comes off upwards (grasp plan's words).
+    nodes = [{'name': 'bottom', 'mesh': 0}, {'name': 'top', 'mesh': 0, 'translation': [0, 1, 0]}]
+    write('stacked_y.gltf', gltf(nodes, [0, 1], *unit, 'cube'))
 
     # Directory of files: alpha.obj (two objects, one part), beta.stl, gamma.ply, and a file
     # that is not a mesh.

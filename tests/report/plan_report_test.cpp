@@ -1,0 +1,139 @@
+// The plan in words for each up axis (docs/cli.md "Words and the up axis") and the plan JSON's
+// "up" key. The expected words are worked out by hand from the rule: someone stands in front
+// of the product, up is up, right is +x (+y when up lies along x), back = up x right; a part
+// removed along d is added from the side d points to.
+#include "grasp/report/plan_report.h"
+
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "grasp/model/assembly.h"
+#include "grasp/model/motion.h"
+
+namespace grasp {
+namespace {
+
+Assembly two_parts() {
+  Assembly a;
+  a.name = "pair";
+  a.parts.resize(2);
+  a.parts[0].name = "base";
+  a.parts[1].name = "cap";
+  return a;
+}
+
+// The cap removed from the base along d.
+Operation removal(const Vec3& d) {
+  return {PartSet::of(2, {1}), PartSet::of(2, {0}), Motion::translation(d)};
+}
+
+// Where the cap comes from, for removal along +x, -x, +y, -y, +z, -z.
+std::vector<std::string> sides(const Assembly& a, std::optional<UpAxis> up) {
+  std::vector<std::string> out;
+  for (const Vec3& d : {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1),
+                        Vec3(0, 0, -1)}) {
+    const std::string s = describe_assembly_step(a, removal(d), up);
+    const std::string head = "Add cap to base ";
+    EXPECT_EQ(s.rfind(head, 0), 0U) << s;
+    out.push_back(s.substr(head.size(), s.find(" (translation") - head.size()));
+  }
+  return out;
+}
+
+using Words = std::vector<std::string>;
+
+TEST(PlanWords, PlusZKeepsTheWordsGraspAlwaysPrinted) {
+  const Words want = {"from the right (+x)", "from the left (-x)", "from the back (+y)",
+                      "from the front (-y)", "from above",         "from below"};
+  EXPECT_EQ(sides(two_parts(), UpAxis::plus_z), want);
+  EXPECT_EQ(sides(two_parts(), std::nullopt), want);  // nothing declared: +z
+  EXPECT_EQ(describe_assembly_step(two_parts(), removal({0, 0, 1})),
+            "Add cap to base from above (translation along -z)");
+}
+
+TEST(PlanWords, EveryUpAxisNamesTheWorldAxis) {
+  // right, back: +x, -z for +y up; +x, +z for -y; +x, -y for -z; +y, +z for +x; +y, -z for -x.
+  const Assembly a = two_parts();
+  EXPECT_EQ(sides(a, UpAxis::plus_y),
+            (Words{"from the right (+x)", "from the left (-x)", "from above (+y)",
+                   "from below (-y)", "from the front (+z)", "from the back (-z)"}));
+  EXPECT_EQ(sides(a, UpAxis::minus_y),
+            (Words{"from the right (+x)", "from the left (-x)", "from below (+y)",
+                   "from above (-y)", "from the back (+z)", "from the front (-z)"}));
+  EXPECT_EQ(sides(a, UpAxis::minus_z),
+            (Words{"from the right (+x)", "from the left (-x)", "from the front (+y)",
+                   "from the back (-y)", "from below (+z)", "from above (-z)"}));
+  EXPECT_EQ(sides(a, UpAxis::plus_x),
+            (Words{"from above (+x)", "from below (-x)", "from the right (+y)",
+                   "from the left (-y)", "from the back (+z)", "from the front (-z)"}));
+  EXPECT_EQ(sides(a, UpAxis::minus_x),
+            (Words{"from below (+x)", "from above (-x)", "from the right (+y)",
+                   "from the left (-y)", "from the front (+z)", "from the back (-z)"}));
+}
+
+TEST(PlanWords, TheFilesUpAxisIsTheDefaultAndAChoiceOverridesIt) {
+  Assembly a = two_parts();
+  a.up = UpAxis::plus_y;  // as a glTF file declares
+  const Operation off_the_top = removal({0, 1, 0});
+  EXPECT_EQ(describe_assembly_step(a, off_the_top),
+            "Add cap to base from above (+y) (translation along -y)");
+  EXPECT_EQ(describe_assembly_step(a, off_the_top, UpAxis::plus_z),
+            "Add cap to base from the back (+y) (translation along -y)");
+}
+
+TEST(PlanWords, ObliqueDirectionsAreGivenAsVectors) {
+  // No axis to name: the same words whatever is up.
+  for (UpAxis up : {UpAxis::plus_z, UpAxis::plus_y, UpAxis::minus_x}) {
+    EXPECT_EQ(describe_assembly_step(two_parts(), removal({0.6, 0, 0.8}), up),
+              "Add cap to base from direction (0.6, 0, 0.8) (translation along (-0.6, 0, -0.8))");
+  }
+}
+
+TEST(PlanWords, ScrewsAndTurnsUseTheUpAxisToo) {
+  const Assembly a = two_parts();
+  const Operation screw{PartSet::of(2, {1}), PartSet::of(2, {0}),
+                        Motion::twist({0, 0, 0}, {0, 1, 0}, 2.0)};
+  EXPECT_EQ(describe_assembly_step(a, screw, UpAxis::plus_y),
+            "Screw cap into base from above (+y) (twist about y through (0, 0, 0), pitch 2)");
+  EXPECT_EQ(describe_assembly_step(a, screw, UpAxis::plus_z),
+            "Screw cap into base from the back (+y) (twist about y through (0, 0, 0), pitch 2)");
+}
+
+TEST(PlanWords, PlanTextTakesTheUpAxisFromTheContext) {
+  PlanResult r;
+  r.sequence.push_back(removal({0, 1, 0}));
+  PlanReportContext context;
+  context.up = UpAxis::plus_y;
+  std::ostringstream out;
+  write_plan_text(out, two_parts(), r, context);
+  EXPECT_NE(out.str().find("  1. Add cap to base from above (+y) (translation along -y).\n"),
+            std::string::npos)
+      << out.str();
+}
+
+TEST(PlanJson, UpComesRightAfterMotions) {
+  const PlanResult r;
+  Assembly a = two_parts();
+  PlanReportContext context;
+  std::vector<std::string> keys;
+  const nlohmann::ordered_json j = plan_json(a, r, context);
+  for (const auto& [key, value] : j.items()) keys.push_back(key);
+  ASSERT_GE(keys.size(), 6U);
+  EXPECT_EQ(keys[3], "motions");
+  EXPECT_EQ(keys[4], "up");
+  EXPECT_EQ(keys[5], "graph");
+  // The choice, else the file's, else +z.
+  EXPECT_EQ(plan_json(a, r, context)["up"], "+z");
+  a.up = UpAxis::plus_y;
+  EXPECT_EQ(plan_json(a, r, context)["up"], "+y");
+  context.up = UpAxis::minus_x;
+  EXPECT_EQ(plan_json(a, r, context)["up"], "-x");
+  EXPECT_EQ(report_up_axis(a, context), UpAxis::minus_x);
+}
+
+}  // namespace
+}  // namespace grasp
