@@ -5,8 +5,9 @@
 // classical picture; the AND/OR graph holds the same information and is what the thesis draws.
 //
 //   grasp::PlanReportContext ctx{grasp::Method::generate_test, grasp::MotionModel::hybrid, 0.02};
+//   ctx.up = grasp::parse_up_axis("+y");  // "from above" is +y (default: the file's, else +z)
 //   std::string json = grasp::dump_json(grasp::plan_json(assembly, result, ctx));
-//   grasp::write_plan_text(std::cout, assembly, result);
+//   grasp::write_plan_text(std::cout, assembly, result, ctx);
 //   grasp::write_plan_dot(file, assembly, result.graph);
 #pragma once
 
