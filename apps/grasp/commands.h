@@ -52,6 +52,7 @@ struct PlanArgs {
   std::optional<std::string> dot;
   bool allow_interference = false;
   int threads = 0;
+  std::optional<std::string> up;  // unset: the file's up axis (glTF: +y), else +z
 };
 
 // The FILE argument every command takes, and --parts (what a part is in a B-rep file).
