@@ -32,12 +32,18 @@ struct InfoArgs {
   InputArgs input;
 };
 
+// Options of contact detection shared by the commands that find contacts.
+struct ContactArgs {
+  std::optional<double> tolerance;       // unset: the library's default
+  std::optional<std::string> clearance;  // "auto", a length, or 0; unset: auto
+  int threads = 0;                       // 0: one per hardware thread
+};
+
 struct ContactsArgs {
   InputArgs input;
   std::optional<std::string> json;  // "-" for standard output
   std::optional<std::string> dot;   // Graphviz picture of the connection graph
-  std::optional<double> tolerance;  // unset: the library's default
-  int threads = 0;                  // 0: one per hardware thread
+  ContactArgs contact;
 };
 
 struct PlanArgs {
@@ -47,16 +53,20 @@ struct PlanArgs {
   bool no_connected = false;
   std::string graph = "full";
   std::string path_planner = "off";
-  std::optional<double> tolerance;
+  ContactArgs contact;
   std::optional<std::string> json;  // "-" for standard output
   std::optional<std::string> dot;
   bool allow_interference = false;
-  int threads = 0;
   std::optional<std::string> up;  // unset: the file's up axis (glTF: +y), else +z
 };
 
 // The FILE argument every command takes, and --parts (what a part is in a B-rep file).
 void add_input_file_option(CLI::App& command, InputArgs& input);
+// --tolerance, --clearance and --threads.
+void add_contact_options(CLI::App& command, ContactArgs& args);
+// The library's contact options for these arguments; UsageError for a bad value (checked before
+// the long load).
+[[nodiscard]] ContactOptions contact_options(const ContactArgs& args);
 // A length or depth for messages: three significant digits.
 [[nodiscard]] std::string short_number(double x);
 

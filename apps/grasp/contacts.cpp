@@ -1,5 +1,6 @@
 // `grasp contacts FILE`: the connection graph (thesis Def. 3.1, App. A.2) in words, and as JSON
-// with --json (docs/design.md "contacts --json"); parts that interpenetrate are reported as warnings.
+// with --json (docs/design.md "contacts --json"); parts that interpenetrate are reported as
+// warnings.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -24,27 +25,14 @@ void add_contacts_command(CLI::App& app, ContactsArgs& args) {
       ->type_name("OUT");
   cmd->add_option("--dot", args.dot, "Write the connection graph as Graphviz DOT to OUT")
       ->type_name("OUT");
-  cmd->add_option("--tolerance", args.tolerance,
-                  "Length tolerance: surfaces closer than L touch (default 1e-6 of the assembly's "
-                  "bounding-box diagonal)")
-      ->type_name("L");
-  cmd->add_option("--threads", args.threads,
-                  "Worker threads (0: one per hardware thread); results do not depend on it")
-      ->type_name("N")
-      ->capture_default_str();
+  add_contact_options(*cmd, args.contact);
   cmd->add_flag("-q,--quiet", args.input.quiet,
                 "No progress line, and no words on standard error with --json -");
 }
 
 int run_contacts(const ContactsArgs& args, const Console& console) {
   // Option values are checked before the (possibly long) load.
-  if (args.tolerance && !(std::isfinite(*args.tolerance) && *args.tolerance > 0.0)) {
-    throw UsageError("--tolerance must be a positive length, got " + short_number(*args.tolerance));
-  }
-  if (args.threads < 0) {
-    throw UsageError("--threads must be 0 (one per hardware thread) or more, got " +
-                     std::to_string(args.threads));
-  }
+  ContactOptions options = contact_options(args.contact);
   if (args.json && args.json->empty()) throw UsageError("--json needs a file name or '-'");
 
   // An unwritable output file is found before the (possibly long) computation, not after it.
@@ -65,10 +53,6 @@ int run_contacts(const ContactsArgs& args, const Console& console) {
 
   const LoadResult loaded = load_with_progress(args.input, console);
   const Assembly& assembly = loaded.assembly;
-
-  ContactOptions options;
-  if (args.tolerance) options.tolerance = *args.tolerance;
-  options.threads = args.threads;
 
   ConnectionGraph graph;
   {

@@ -1,4 +1,6 @@
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <string>
 
@@ -20,6 +22,50 @@ void add_input_file_option(CLI::App& command, InputArgs& input) {
                   "part per component; bodies: one part per solid")
       ->type_name("auto|components|bodies")
       ->default_str("auto");
+}
+
+void add_contact_options(CLI::App& command, ContactArgs& args) {
+  command
+      .add_option("--tolerance", args.tolerance,
+                  "Length tolerance: surfaces closer than L touch (default 1e-6 of the assembly's "
+                  "bounding-box diagonal)")
+      ->type_name("L");
+  command
+      .add_option("--clearance", args.clearance,
+                  "Parts that do not touch but come this close are linked for connectivity "
+                  "(clearance links: no constraint, the sweeps decide). auto (default): only "
+                  "between islands of the contact graph, gaps up to 5% of the smaller part's "
+                  "size; L: every pair within L; 0: none")
+      ->type_name("auto|L");
+  command
+      .add_option("--threads", args.threads,
+                  "Worker threads for contact detection (0: one per hardware thread); results do "
+                  "not depend on it")
+      ->type_name("N")
+      ->capture_default_str();
+}
+
+ContactOptions contact_options(const ContactArgs& args) {
+  ContactOptions o;
+  if (args.tolerance) {
+    if (!(std::isfinite(*args.tolerance) && *args.tolerance > 0.0))
+      throw UsageError("--tolerance must be a positive length, got " +
+                       short_number(*args.tolerance));
+    o.tolerance = *args.tolerance;
+  }
+  if (args.clearance && *args.clearance != "auto") {
+    char* end = nullptr;
+    const double c = std::strtod(args.clearance->c_str(), &end);
+    if (args.clearance->empty() || *end != '\0' || !std::isfinite(c) || c < 0.0)
+      throw UsageError("--clearance must be auto, 0 or a positive length, got '" + *args.clearance +
+                       "'");
+    o.clearance = c;
+  }
+  if (args.threads < 0)
+    throw UsageError("--threads must be 0 (one per hardware thread) or more, got " +
+                     std::to_string(args.threads));
+  o.threads = args.threads;
+  return o;
 }
 
 std::string short_number(double x) {

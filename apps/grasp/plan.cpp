@@ -89,9 +89,7 @@ void add_plan_command(CLI::App& app, PlanArgs& args) {
                   "off, ask (you answer on the terminal), answers=FILE (recorded answers)")
       ->type_name("P")
       ->capture_default_str();
-  cmd->add_option("--tolerance", args.tolerance,
-                  "Length tolerance (default 1e-6 of the assembly's bounding-box diagonal)")
-      ->type_name("L");
+  add_contact_options(*cmd, args.contact);
   cmd->add_option("--json", args.json,
                   "Write the plan as JSON to OUT ('-': standard output, the words then go to "
                   "standard error)")
@@ -104,27 +102,20 @@ void add_plan_command(CLI::App& app, PlanArgs& args) {
       ->type_name("AXIS");
   cmd->add_flag("--allow-interference", args.allow_interference,
                 "Plan even when parts interpenetrate (they are reported as warnings)");
-  cmd->add_option("--threads", args.threads,
-                  "Worker threads for contact detection (0: one per hardware thread)")
-      ->type_name("N")
-      ->capture_default_str();
   cmd->add_flag("-q,--quiet", args.input.quiet,
                 "No progress line, and no words on standard error with --json -");
 }
 
 int run_plan(const PlanArgs& args, const Console& console) {
-  if (args.tolerance && !(std::isfinite(*args.tolerance) && *args.tolerance > 0.0))
-    throw UsageError("--tolerance must be a positive length, got " + short_number(*args.tolerance));
-  if (args.threads < 0)
-    throw UsageError("--threads must be 0 (one per hardware thread) or more, got " +
-                     std::to_string(args.threads));
+  AnalysisOptions analysis;
+  analysis.contacts = contact_options(args.contact);
   // Bad option values fail before the long load.
   PlanRequest request;
   request.method = parse_method(args.method);
   request.separable.motions = parse_motion_model(args.motions);
   request.graph = parse_graph_mode(args.graph);
   request.decompose.connected = !args.no_connected;
-  if (args.tolerance) request.tolerance = *args.tolerance;
+  if (args.contact.tolerance) request.tolerance = *args.contact.tolerance;
   std::optional<UpAxis> up;
   if (args.up) {
     try {
@@ -140,9 +131,6 @@ int run_plan(const PlanArgs& args, const Console& console) {
   const LoadResult loaded = load_with_progress(args.input, console);
   const Assembly& assembly = loaded.assembly;
 
-  AnalysisOptions analysis;
-  if (args.tolerance) analysis.contacts.tolerance = *args.tolerance;
-  analysis.contacts.threads = args.threads;
   analysis.allow_interference = args.allow_interference;
   AssemblyAnalysis an;
   {

@@ -10,6 +10,7 @@
 
 #include "grasp/model/error.h"
 #include "grasp/plan/decomposer.h"
+#include "grasp/plan/partitionings.h"
 #include "grasp/plan/separable.h"
 
 namespace grasp {
@@ -37,6 +38,106 @@ std::string names_of(const Assembly& assembly, const PartSet& s) {
     names += assembly.parts[static_cast<std::size_t>(m[k])].name;
   }
   return names;
+}
+
+// The islands of the connection graph restricted to `node` (connected components, in order of
+// their lowest part).
+std::vector<PartSet> islands_of(const PlanningContext& context, const PartSet& node) {
+  std::vector<PartSet> out;
+  PartSet seen(node.universe());
+  for (int s : node.members()) {
+    if (seen.contains(s)) continue;
+    PartSet island(node.universe());
+    std::vector<int> stack{s};
+    seen.insert(s);
+    while (!stack.empty()) {
+      const int u = stack.back();
+      stack.pop_back();
+      island.insert(u);
+      for (int w : context.neighbours(u).members())
+        if (node.contains(w) && !seen.contains(w)) {
+          seen.insert(w);
+          stack.push_back(w);
+        }
+    }
+    out.push_back(std::move(island));
+  }
+  return out;
+}
+
+// Why `node` (decomposed, no feasible partitioning) cannot be taken apart, from the geometry:
+// the node's islands when they leave connected planning nothing to split; else, for the first
+// candidates, whether the moving side is locally fixed (and by which parts' contacts) or which
+// still parts the swept motions hit. Uses SEPARABLE's stages without the path planner, so no
+// question is asked again.
+std::string explain_stuck(PlanningContext& context, GeometricSeparability* geometric,
+                          const PartSet& node) {
+  const Assembly& a = context.assembly();
+  const std::vector<PartSet> islands = islands_of(context, node);
+  const bool connected = context.request().decompose.connected;
+  std::string island_text;
+  if (connected && islands.size() > 1) {
+    std::string list;
+    for (std::size_t i = 0; i < islands.size() && i < 6; ++i)
+      list += (i > 0 ? "; " : "") + std::string("{") + names_of(a, islands[i]) + "}";
+    if (islands.size() > 6) list += "; ...";
+    island_text = "the connection graph falls into " + std::to_string(islands.size()) +
+                  " islands (" + list +
+                  "): parts that touch nothing cannot be planned as connected subassemblies; "
+                  "link them with --clearance L (a gap they leave, e.g. a fit's play) or plan "
+                  "with --no-connected";
+    // More than two islands leave no connected split at all; two leave the one between them.
+    if (islands.size() > 2) return island_text;
+  }
+  if (geometric == nullptr) return island_text;
+  int fixed = 0, blocked = 0, tried = 0;
+  PartSet hit(node.universe()), holding(node.universe());
+  std::string example;
+  const auto examine = [&](const Partitioning& p) {
+    if (++tried > 64) return false;
+    if (geometric->fixed_pair_stage(p.first, p.second)) return true;
+    const MovingSide side = geometric->moving_side(p.first, p.second);
+    const PartSet& moving = side == MovingSide::first ? p.first : p.second;
+    const PartSet& still = side == MovingSide::first ? p.second : p.first;
+    const std::vector<Motion> motions = geometric->useful_motions(moving, still);
+    if (motions.empty()) {
+      ++fixed;
+      PartSet touching(node.universe());
+      for (int i : moving.members()) touching |= context.neighbours(i);
+      touching &= still;
+      holding |= touching;
+      if (example.empty())
+        example =
+            names_of(a, moving) + " is locally fixed by its contacts with " + names_of(a, touching);
+      return true;
+    }
+    std::vector<MotionTrial> trials;
+    if (geometric->sweep_stage(moving, still, side, motions, trials)) return true;
+    ++blocked;
+    PartSet these(node.universe());
+    for (const MotionTrial& t : trials)
+      for (const BlockingPair& b : t.blocking) these.insert(b.still);
+    hit |= these;
+    if (example.empty())
+      example = "every motion of " + names_of(a, moving) + " tried hits " + names_of(a, these);
+    return true;
+  };
+  if (connected) {
+    for_each_conn_partitioning(context.graph(), node, examine);
+  } else if (node.size() <= 21) {
+    for_each_partitioning(node, examine);
+  }
+  if (fixed + blocked == 0) return island_text;
+  std::string why = island_text.empty() ? example : island_text + "; and " + example;
+  if (fixed + blocked > 1) {
+    why += " (of the " + std::to_string(fixed + blocked) + " splits examined, " +
+           std::to_string(fixed) + " locally fixed";
+    if (fixed > 0) why += " by contacts with " + names_of(a, holding);
+    why += ", " + std::to_string(blocked) + " blocked";
+    if (blocked > 0) why += " by " + names_of(a, hit);
+    why += ")";
+  }
+  return why;
 }
 
 }  // namespace
@@ -91,6 +192,10 @@ PlanResult plan(PlanningContext& context, Decomposer& decomposer, SeparabilityTe
   r.reason = std::move(e.reason);
   r.warnings = std::move(e.warnings);
   r.sequence = first_sequence(r.graph);
+  // The run's statistics, before any diagnosis of a missing sequence adds to the counters.
+  r.stats.expand = e.stats;
+  r.stats.separable = separability.stats();
+  r.stats.sweeps = context.sweep_stats();
   if (r.sequence.empty() && context.part_count() > 1 && r.status != ExpandStatus::interrupted) {
     r.status = ExpandStatus::no_sequence;
     // Name the smallest subassembly that cannot be taken apart at all: the user's first lead.
@@ -98,17 +203,16 @@ PlanResult plan(PlanningContext& context, Decomposer& decomposer, SeparabilityTe
     for (const PartSet& s : e.stuck)
       if (smallest == nullptr || s.size() < smallest->size()) smallest = &s;
     if (smallest != nullptr && context.has_geometry()) {
-      r.reason = names_of(context.assembly(), *smallest) +
-                 " cannot be taken apart: every split is locally fixed, or every motion tried "
-                 "collides (motions: " +
-                 std::string(to_string(context.request().separable.motions)) + ")";
+      const std::string why =
+          explain_stuck(context, dynamic_cast<GeometricSeparability*>(&separability), *smallest);
+      r.reason =
+          names_of(context.assembly(), *smallest) + " cannot be taken apart (motions: " +
+          std::string(to_string(context.request().separable.motions)) + "): " +
+          (why.empty() ? "every split is locally fixed, or every motion tried collides" : why);
     } else {
       r.reason = "no feasible disassembly tree: some subassembly cannot be taken apart";
     }
   }
-  r.stats.expand = e.stats;
-  r.stats.separable = separability.stats();
-  r.stats.sweeps = context.sweep_stats();
   r.stats.seconds = seconds_since(t0);
   return r;
 }

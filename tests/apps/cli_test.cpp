@@ -925,3 +925,44 @@ TEST(CliPlan, BadUpIsAUsageError) {
 }
 
 }  // namespace
+
+namespace grasp {
+namespace {
+
+// --clearance on the clevis (data/assemblies/README.md): one clearance link by default, reported
+// as type "clearance" with its gap (0.2 of play, up to the facets) and no constraint; 0 turns it
+// off and `plan` then says the product falls into two islands; a bad value is a usage error.
+TEST(CliClearance, ClevisLinksAndIslands) {
+  const std::string file = std::string(GRASP_DATA_DIR) + "/assemblies/clevis.grasp.json";
+  const RunResult c = run_cli({"contacts", file, "--json", "-", "--quiet"});
+  ASSERT_EQ(c.status, 0) << c.err;
+  const nlohmann::json j = nlohmann::json::parse(c.out);
+  int clearance = 0;
+  for (const auto& l : j["links"]) {
+    if (l["contacts"][0]["type"] != "clearance") continue;
+    ++clearance;
+    EXPECT_EQ(l["constraints"], 0);
+    EXPECT_GT(l["contacts"][0]["gap"].get<double>(), 0.1);
+    EXPECT_LE(l["contacts"][0]["gap"].get<double>(), 0.2 + 1e-9);
+  }
+  EXPECT_EQ(clearance, 1);
+  const RunResult off = run_cli({"contacts", file, "--json", "-", "--quiet", "--clearance", "0"});
+  ASSERT_EQ(off.status, 0) << off.err;
+  EXPECT_EQ(off.out.find("\"clearance\""), std::string::npos);
+  const RunResult plan = run_cli({"plan", file, "--graph", "one", "--clearance", "0", "--quiet"});
+  ASSERT_EQ(plan.status, 0) << plan.err;
+  EXPECT_NE(plan.out.find("falls into 2 islands"), std::string::npos) << plan.out;
+  const RunResult planned = run_cli({"plan", file, "--graph", "one", "--quiet"});
+  ASSERT_EQ(planned.status, 0) << planned.err;
+  EXPECT_NE(planned.out.find("Assembly sequence for clevis (10 parts, 9 steps)"),
+            std::string::npos)
+      << planned.out;
+  for (const char* bad : {"-1", "abc", "", "nan"}) {
+    const RunResult r = run_cli({"contacts", file, "--clearance", bad});
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find("--clearance"), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace grasp

@@ -8,5 +8,6 @@ grasp_test(grasp_plan_tests
   soundness_test.cpp
   products_test.cpp
   fixtures_test.cpp
+  clearance_plan_test.cpp
 )
 target_link_libraries(grasp_plan_tests PRIVATE grasp::plan)
