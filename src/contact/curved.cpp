@@ -160,8 +160,11 @@ void cylindrical_contact(const RuleContext& c, int face_a, int face_b, const Tri
   }
   // Positive area: longer than the tolerance in both directions.
   if (area <= 0.0 || t_hi - t_lo <= c.tolerance) return;
-  double arc_length = 0.0;
-  for (const AngularRange& a : arcs) arc_length = std::max(arc_length, a.span * f.radius);
+  // The extent round the axis is that of the merged arcs (the pieces are single facet pairs,
+  // each narrower than the surface they make up): a full circle when they close.
+  const std::vector<AngularRange> merged = merge_arcs(arcs, c.tolerance / f.radius);
+  double arc_length = merged.empty() ? circumference : 0.0;
+  for (const AngularRange& a : merged) arc_length = std::max(arc_length, a.span * f.radius);
   if (area <= c.tolerance * (t_hi - t_lo) || arc_length <= c.tolerance) return;
 
   Contact contact;
@@ -172,7 +175,7 @@ void cylindrical_contact(const RuleContext& c, int face_a, int face_b, const Tri
   contact.radius = f.radius;
   contact.a_is_shaft = p->convex;
   contact.points = {f.origin + t_lo * f.axis, f.origin + t_hi * f.axis};
-  contact.arcs = merge_arcs(arcs, c.tolerance / f.radius);
+  contact.arcs = merged;
   contact.area = area;
   // Threaded when a declaration lies on the common surface (thesis App. A.2 "Threaded"); the
   // declared point is user input, so it is matched within 2% of the radius.

@@ -29,8 +29,8 @@ TubeSpec hole_spec(double r_in, double r_out, double z0, double height) {
 }
 
 TEST(Cylindrical, ShaftInHoleOfEqualRadius) {
-  const ConnectionGraph g = graph_of({make_tube("shaft", shaft_spec(1, 0, 3)),
-                                      make_tube("collar", hole_spec(1, 2, 1, 1))});
+  const ConnectionGraph g = graph_of(
+      {make_tube("shaft", shaft_spec(1, 0, 3)), make_tube("collar", hole_spec(1, 2, 1, 1))});
   ASSERT_EQ(g.links.size(), 1u);
   const Link& l = g.links[0];
   ASSERT_EQ(l.contacts.size(), 1u);
@@ -70,12 +70,30 @@ TEST(Cylindrical, SameShapesAsMeshesConstrainAlike) {
   }
 }
 
+// Regression (found by ToleranceMonotone on the doorbell's spring screw): a shaft through a plate
+// 1 thick kept its cylindrical contact at tolerance 0.25 and lost it at 0.3, because the rule
+// measured the common surface's extent round the axis by the widest single facet-pair overlap
+// (narrower than 0.3 on a finely meshed r = 2) instead of by the merged arcs (the full circle).
+TEST(Cylindrical, ThinPlateOnAShaftKeepsItsContactAtLargerTolerances) {
+  for (double tol : {0.1, 0.25, 0.3, 0.4}) {
+    ContactOptions o;
+    o.tolerance = tol;
+    const ConnectionGraph g = graph_of(
+        {make_tube("plate", hole_spec(2, 6, 50, 1)), make_tube("shaft", shaft_spec(2, 40, 14))}, o);
+    ASSERT_EQ(g.links.size(), 1u) << "tolerance " << tol;
+    ASSERT_EQ(count_type(g.links[0], ContactType::cylindrical), 1) << "tolerance " << tol;
+    const Contact* c = first_of(g.links[0], ContactType::cylindrical);
+    EXPECT_TRUE(c->arcs.empty()) << "all the way round";
+    EXPECT_NEAR((c->points[1] - c->points[0]).norm(), 1.0, 1e-9);
+  }
+}
+
 TEST(Cylindrical, SmallerShaftDoesNotTouch) {
   ContactOptions options;
   options.tolerance = 1e-3;
-  const ConnectionGraph g = graph_of({make_tube("shaft", shaft_spec(0.9, 0, 3)),
-                                      make_tube("collar", hole_spec(1, 2, 1, 1))},
-                                     options);
+  const ConnectionGraph g = graph_of(
+      {make_tube("shaft", shaft_spec(0.9, 0, 3)), make_tube("collar", hole_spec(1, 2, 1, 1))},
+      options);
   EXPECT_TRUE(g.links.empty());
 }
 
@@ -83,9 +101,9 @@ TEST(Cylindrical, AxiallyApartIsNoContact) {
   // Same axis and radius, but the shaft ends 0.5 below the collar.
   ContactOptions options;
   options.tolerance = 1e-3;
-  const ConnectionGraph g = graph_of({make_tube("shaft", shaft_spec(1, 0, 0.5)),
-                                      make_tube("collar", hole_spec(1, 2, 1, 1))},
-                                     options);
+  const ConnectionGraph g = graph_of(
+      {make_tube("shaft", shaft_spec(1, 0, 0.5)), make_tube("collar", hole_spec(1, 2, 1, 1))},
+      options);
   EXPECT_TRUE(g.links.empty());
 }
 
@@ -107,9 +125,9 @@ TEST(Cylindrical, FigA3aPatchesOnOneCylinderThatDoNotOverlapAreNoContact) {
   EXPECT_TRUE(g.links.empty());
   // As meshes: the facets of the two halves face each other nowhere; the lines where they meet
   // are aligned convex edges, which are not contacts.
-  EXPECT_TRUE(graph_of({as_mesh(make_tube("shaft", half_shaft)),
-                        as_mesh(make_tube("collar", half_collar))})
-                  .links.empty());
+  EXPECT_TRUE(
+      graph_of({as_mesh(make_tube("shaft", half_shaft)), as_mesh(make_tube("collar", half_collar))})
+          .links.empty());
 }
 
 TEST(Cylindrical, PartialCradleKeepsItsOpenSide) {
@@ -134,9 +152,9 @@ TEST(Cylindrical, PartialCradleKeepsItsOpenSide) {
 
 TEST(Threaded, DeclarationOnTheSurfaceMakesItThreaded) {
   const std::vector<ThreadDeclaration> threads = {{Vec3(1, 0, 1.5), 0.2, Hand::right}};
-  const ConnectionGraph g = graph_of({make_tube("screw", shaft_spec(1, 0, 3)),
-                                      make_tube("nut", hole_spec(1, 2, 1, 1))},
-                                     {}, threads);
+  const ConnectionGraph g =
+      graph_of({make_tube("screw", shaft_spec(1, 0, 3)), make_tube("nut", hole_spec(1, 2, 1, 1))},
+               {}, threads);
   ASSERT_EQ(g.links.size(), 1u);
   const Link& l = g.links[0];
   ASSERT_EQ(l.contacts.size(), 1u);
@@ -150,16 +168,16 @@ TEST(Threaded, DeclarationOnTheSurfaceMakesItThreaded) {
   EXPECT_NEAR(worst(l, 0, h * Vec3::UnitZ(), Vec3::UnitZ()), 0.0, 1e-12);
   EXPECT_NEAR(best(l, 0, h * Vec3::UnitZ(), Vec3::UnitZ()), 0.0, 1e-12);
   EXPECT_NEAR(worst(l, 0, -h * Vec3::UnitZ(), -Vec3::UnitZ()), 0.0, 1e-12);
-  EXPECT_LT(worst(l, 0, Vec3::UnitZ()), 0.0);                  // pulling straight out
-  EXPECT_LT(worst(l, 0, Vec3::Zero(), Vec3::UnitZ()), 0.0);    // turning in place
+  EXPECT_LT(worst(l, 0, Vec3::UnitZ()), 0.0);                      // pulling straight out
+  EXPECT_LT(worst(l, 0, Vec3::Zero(), Vec3::UnitZ()), 0.0);        // turning in place
   EXPECT_LT(worst(l, 0, -h * Vec3::UnitZ(), Vec3::UnitZ()), 0.0);  // the wrong hand
 }
 
 TEST(Threaded, LeftHandReversesTheScrew) {
   const std::vector<ThreadDeclaration> threads = {{Vec3(0, 1, 1.5), 0.5, Hand::left}};
-  const ConnectionGraph g = graph_of({make_tube("screw", shaft_spec(1, 0, 3)),
-                                      make_tube("nut", hole_spec(1, 2, 1, 1))},
-                                     {}, threads);
+  const ConnectionGraph g =
+      graph_of({make_tube("screw", shaft_spec(1, 0, 3)), make_tube("nut", hole_spec(1, 2, 1, 1))},
+               {}, threads);
   ASSERT_EQ(g.links.size(), 1u);
   const Link& l = g.links[0];
   const double h = 0.5 / (2 * kPi);
@@ -169,15 +187,16 @@ TEST(Threaded, LeftHandReversesTheScrew) {
 
 TEST(Threaded, DeclarationOutsideTheCommonIntervalStaysCylindrical) {
   const std::vector<ThreadDeclaration> threads = {{Vec3(1, 0, 2.8), 0.2, Hand::right}};
-  const ConnectionGraph g = graph_of({make_tube("screw", shaft_spec(1, 0, 3)),
-                                      make_tube("nut", hole_spec(1, 2, 1, 1))},
-                                     {}, threads);
+  const ConnectionGraph g =
+      graph_of({make_tube("screw", shaft_spec(1, 0, 3)), make_tube("nut", hole_spec(1, 2, 1, 1))},
+               {}, threads);
   ASSERT_EQ(g.links.size(), 1u);
   EXPECT_EQ(count_type(g.links[0], ContactType::cylindrical), 1);
   EXPECT_EQ(count_type(g.links[0], ContactType::threaded), 0);
 }
 
-TubeSpec lying_shaft(double x0, double length, double axis_z, double start = 0, double span = 2 * kPi) {
+TubeSpec lying_shaft(double x0, double length, double axis_z, double start = 0,
+                     double span = 2 * kPi) {
   TubeSpec s;
   s.base = {x0, 0.5, axis_z};
   s.axis = Vec3::UnitX();
@@ -200,8 +219,10 @@ TEST(CylinderPlane, ShaftLyingOnABox) {
   EXPECT_TRUE(c.normal.isApprox(Vec3::UnitZ(), 1e-12));  // the box's top, outward
   ASSERT_EQ(c.points.size(), 2u);
   // The line of contact, clipped to the box's top: x from 0 to 2 at y = 0.5, z = 1.
-  EXPECT_TRUE(c.points[0].isApprox(Vec3(0, 0.5, 1), 1e-9) || c.points[1].isApprox(Vec3(0, 0.5, 1), 1e-9));
-  EXPECT_TRUE(c.points[0].isApprox(Vec3(2, 0.5, 1), 1e-9) || c.points[1].isApprox(Vec3(2, 0.5, 1), 1e-9));
+  EXPECT_TRUE(c.points[0].isApprox(Vec3(0, 0.5, 1), 1e-9) ||
+              c.points[1].isApprox(Vec3(0, 0.5, 1), 1e-9));
+  EXPECT_TRUE(c.points[0].isApprox(Vec3(2, 0.5, 1), 1e-9) ||
+              c.points[1].isApprox(Vec3(2, 0.5, 1), 1e-9));
   EXPECT_EQ(l.constraints.size(), 4u);
   EXPECT_GT(worst(l, 1, Vec3::UnitZ()), 0.0);
   EXPECT_LT(worst(l, 1, -Vec3::UnitZ()), 0.0);
@@ -228,8 +249,8 @@ TEST(CylinderPlane, FigA3bCurvedSideFacingAwayIsNoContact) {
   // Half a shaft whose curved side faces up (angles −π/2..π/2 from +z about +x: the upper half),
   // its axis at height r above the box: the thesis' rule (axis parallel to the plane, at
   // distance r, projecting into the face) reports a contact; nothing touches.
-  const ConnectionGraph g = graph_of(
-      {make_box("box", {0, 0, 0}, {2, 1, 1}), make_tube("half", lying_shaft(0, 2, 2, -kPi / 2, kPi))});
+  const ConnectionGraph g = graph_of({make_box("box", {0, 0, 0}, {2, 1, 1}),
+                                      make_tube("half", lying_shaft(0, 2, 2, -kPi / 2, kPi))});
   EXPECT_TRUE(g.links.empty());
   EXPECT_TRUE(graph_of({as_mesh(make_box("box", {0, 0, 0}, {2, 1, 1})),
                         as_mesh(make_tube("half", lying_shaft(0, 2, 2, -kPi / 2, kPi)))})
@@ -258,8 +279,8 @@ TEST(SpherePlane, BallOnABox) {
 }
 
 TEST(SpherePlane, FacetedBallTouchesWithItsPole) {
-  const ConnectionGraph g = graph_of({as_mesh(make_box("box", {0, 0, 0}, {2, 2, 1})),
-                                      as_mesh(make_ball("ball", {1, 1, 2}, 1))});
+  const ConnectionGraph g = graph_of(
+      {as_mesh(make_box("box", {0, 0, 0}, {2, 2, 1})), as_mesh(make_ball("ball", {1, 1, 2}, 1))});
   ASSERT_EQ(g.links.size(), 1u);
   ASSERT_EQ(count_type(g.links[0], ContactType::point), 1);
   EXPECT_TRUE(first_of(g.links[0], ContactType::point)->points[0].isApprox(Vec3(1, 1, 1), 1e-12));
@@ -268,12 +289,12 @@ TEST(SpherePlane, FacetedBallTouchesWithItsPole) {
 TEST(SpherePlane, BallAboveOrBesideIsNoContact) {
   ContactOptions options;
   options.tolerance = 1e-3;
-  EXPECT_TRUE(graph_of({make_box("box", {0, 0, 0}, {2, 2, 1}), make_ball("ball", {1, 1, 2.5}, 1)},
-                       options)
-                  .links.empty());
-  EXPECT_TRUE(graph_of({make_box("box", {0, 0, 0}, {2, 2, 1}), make_ball("ball", {3.5, 1, 2}, 1)},
-                       options)
-                  .links.empty());
+  EXPECT_TRUE(
+      graph_of({make_box("box", {0, 0, 0}, {2, 2, 1}), make_ball("ball", {1, 1, 2.5}, 1)}, options)
+          .links.empty());
+  EXPECT_TRUE(
+      graph_of({make_box("box", {0, 0, 0}, {2, 2, 1}), make_ball("ball", {3.5, 1, 2}, 1)}, options)
+          .links.empty());
 }
 
 }  // namespace
