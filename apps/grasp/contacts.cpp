@@ -66,11 +66,14 @@ int run_contacts(const ContactsArgs& args, const Console& console) {
     // still printed, but the user must know the blocking relations built on them are suspect.
     Progress progress(console);
     options.progress = [&progress](double f) { progress.update("interference", f); };
-    for (const Interference& i : find_interferences(assembly, options)) {
+    const std::vector<Interference> found = find_interferences(assembly, options);
+    for (const Interference& i : found) {
       console.warning("parts '" + assembly.parts[i.a].name + "' and '" + assembly.parts[i.b].name +
                       "' interpenetrate by about " + short_number(i.depth) +
                       " (more than the tolerance " + short_number(graph.tolerance) + ")");
     }
+    // Shown as the planner would use them with --allow-interference: interference links.
+    record_interferences(graph, found);
   }
 
   if (args.dot) {

@@ -167,7 +167,12 @@ int run_plan(const PlanArgs& args, const Console& console) {
   if (result.status == ExpandStatus::interrupted)
     console.warning("planning interrupted: the graph below is partial");
 
-  const PlanReportContext context{request.method, request.separable.motions, an.seconds, up};
+  PlanReportContext context;
+  context.method = request.method;
+  context.motions = request.separable.motions;
+  context.contact_seconds = an.seconds;
+  context.up = up;
+  context.interferences = an.interferences;
   if (json.to_stdout || json.file.is_open())
     write_output(json, dump_json(plan_json(assembly, result, context)));
   if (dot.file.is_open()) {

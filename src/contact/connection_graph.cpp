@@ -14,6 +14,7 @@ std::string_view to_string(ContactType t) {
     case ContactType::edge: return "edge";
     case ContactType::point: return "point";
     case ContactType::clearance: return "clearance";
+    case ContactType::interference: return "interference";
   }
   return "point";
 }

@@ -39,6 +39,7 @@ void append_constraints(const Contact& contact, int a, int b,
       for (const Vec3& p : contact.points) add(p, contact.normal);
       break;
     case ContactType::clearance:
+    case ContactType::interference:
       break;  // connectivity only: no constraint
     case ContactType::cylindrical:
     case ContactType::threaded: {

@@ -10,6 +10,8 @@
 //    lie outside each other. The threshold is the tolerance plus both parts' mesh deflection.
 #include <algorithm>
 #include <optional>
+#include <tuple>
+#include <vector>
 #include <cmath>
 
 #include "contact/detail/features.h"
@@ -280,6 +282,34 @@ std::vector<Interference> find_interferences(const Assembly& assembly,
   }
   if (options.progress) options.progress(1.0);
   return result;
+}
+
+void record_interferences(ConnectionGraph& graph, const std::vector<Interference>& found) {
+  bool added = false;
+  for (const Interference& i : found) {
+    Contact c;
+    c.type = ContactType::interference;
+    c.depth = i.depth;
+    Link* link = nullptr;
+    for (Link& l : graph.links)
+      if (l.a == std::min(i.a, i.b) && l.b == std::max(i.a, i.b)) link = &l;
+    if (link == nullptr) {
+      Link l;
+      l.a = std::min(i.a, i.b);
+      l.b = std::max(i.a, i.b);
+      graph.links.push_back(std::move(l));
+      link = &graph.links.back();
+      added = true;
+    }
+    std::erase_if(link->contacts, [](const Contact& k) {
+      return k.type == ContactType::clearance || k.type == ContactType::interference;
+    });
+    link->contacts.push_back(std::move(c));
+  }
+  if (added) {
+    std::sort(graph.links.begin(), graph.links.end(),
+              [](const Link& x, const Link& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
+  }
 }
 
 }  // namespace grasp

@@ -426,7 +426,7 @@ std::vector<PartSymmetry> motion_symmetries(const std::vector<PartSymmetry>& par
   bool only_round = true;
   for (const BoundaryContact& b : boundary_contacts(g, s, t)) {
     const Contact& c = *b.contact;
-    if (c.type == ContactType::clearance) continue;  // no contact at all
+    if (!ConnectionGraph::is_contact(c)) continue;  // clearance, interference: no contact
     if (c.type != ContactType::cylindrical || !c.arcs.empty()) {
       only_round = false;
       break;

@@ -177,6 +177,7 @@ AssemblyAnalysis analyse_assembly(const Assembly& assembly, const AnalysisOption
                                      "); fix the model, or plan anyway with --allow-interference");
   }
   an.warnings.push_back(list + "; planning anyway (--allow-interference)");
+  record_interferences(an.graph, an.interferences);
   return an;
 }
 

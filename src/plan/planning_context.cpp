@@ -71,7 +71,15 @@ double PlanningContext::tolerance() const {
 }
 
 Sweeper& PlanningContext::sweeper() {
-  if (!sweeper_) sweeper_ = std::make_unique<Sweeper>(assembly(), SweepOptions{tolerance()});
+  if (!sweeper_) {
+    // Reported interferences planned anyway are contact regions in the sweeps.
+    SweepOptions so;
+    so.tolerance = tolerance();
+    for (const Link& l : graph_->links)
+      for (const Contact& c : l.contacts)
+        if (c.type == ContactType::interference) so.overlaps.push_back({l.a, l.b, c.depth});
+    sweeper_ = std::make_unique<Sweeper>(assembly(), so);
+  }
   return *sweeper_;
 }
 

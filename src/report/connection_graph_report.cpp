@@ -24,6 +24,10 @@ bool has_axis(ContactType t) { return t == ContactType::cylindrical || t == Cont
 ordered_json contact_json(const Contact& c, const Link& link, double scale) {
   ordered_json j;
   j["type"] = std::string(to_string(c.type));
+  if (c.type == ContactType::interference) {  // a record of a reported overlap, not a contact
+    j["depth"] = number(c.depth, scale);
+    return j;
+  }
   if (!has_axis(c.type)) j["normal"] = direction(c.normal);
   ordered_json points = ordered_json::array();
   for (const Vec3& p : c.points) points.push_back(vec(p, scale));
@@ -94,6 +98,10 @@ std::string describe(const Contact& c, const Link& link, int self, const Assembl
       if (c.points.size() == 2)
         s += ", closest points " + fmt(c.points[flip ? 1 : 0], scale) + " and " +
              fmt(c.points[flip ? 0 : 1], scale);
+      break;
+    case ContactType::interference:
+      s = "interference of about " + fmt(c.depth, scale) +
+          " (the parts overlap; planned anyway, the overlap is a contact region in the sweeps)";
       break;
   }
   return s;

@@ -150,6 +150,30 @@ ordered_json motion_json(const Motion& m, double scale) {
   return j;
 }
 
+std::vector<Interference> separated_interferences(const std::vector<Interference>& all,
+                                                  const PartSet& moving, const PartSet& still) {
+  std::vector<Interference> out;
+  for (const Interference& i : all) {
+    if ((moving.contains(i.a) && still.contains(i.b)) ||
+        (moving.contains(i.b) && still.contains(i.a)))
+      out.push_back(i);
+  }
+  return out;
+}
+
+namespace {
+
+// [[a, b], ...]: the part pairs of the interferences an operation separates.
+ordered_json interference_pairs(const std::vector<Interference>& all, const PartSet& moving,
+                                const PartSet& still) {
+  ordered_json pairs = ordered_json::array();
+  for (const Interference& i : separated_interferences(all, moving, still))
+    pairs.push_back({i.a, i.b});
+  return pairs;
+}
+
+}  // namespace
+
 ordered_json plan_json(const Assembly& assembly, const PlanResult& r,
                        const PlanReportContext& context) {
   const double scale = output_scale(assembly);
@@ -170,6 +194,9 @@ ordered_json plan_json(const Assembly& assembly, const PlanResult& r,
                     {"moving", indices(r.graph.node(a.moving))},
                     {"still", indices(r.graph.node(a.still))},
                     {"motion", motion_json(a.motion, scale)}});
+    ordered_json pairs =
+        interference_pairs(context.interferences, r.graph.node(a.moving), r.graph.node(a.still));
+    if (!pairs.empty()) arcs.back()["through_interference"] = std::move(pairs);
   }
   j["graph"] = {{"nodes", std::move(nodes)}, {"arcs", std::move(arcs)}};
   j["counts"] = {{"nodes", r.graph.node_count()},
@@ -180,6 +207,8 @@ ordered_json plan_json(const Assembly& assembly, const PlanResult& r,
     seq.push_back({{"moving", indices(op.moving)},
                    {"still", indices(op.still)},
                    {"motion", motion_json(op.motion, scale)}});
+    ordered_json pairs = interference_pairs(context.interferences, op.moving, op.still);
+    if (!pairs.empty()) seq.back()["through_interference"] = std::move(pairs);
   }
   j["sequence"] = std::move(seq);
   if (r.status != ExpandStatus::complete || r.sequence.empty()) {
@@ -253,8 +282,16 @@ void write_plan_text(std::ostream& out, const Assembly& a, const PlanResult& r,
     out << "Assembly sequence for " << a.name << " (" << a.parts.size() << " parts, "
         << r.sequence.size() << " steps):\n";
     int step = 1;
-    for (auto it = r.sequence.rbegin(); it != r.sequence.rend(); ++it)
-      out << "  " << step++ << ". " << describe_assembly_step(a, *it, up) << ".\n";
+    for (auto it = r.sequence.rbegin(); it != r.sequence.rend(); ++it) {
+      out << "  " << step++ << ". " << describe_assembly_step(a, *it, up);
+      for (const Interference& i : separated_interferences(context.interferences, it->moving,
+                                                           it->still)) {
+        out << "; " << a.parts[i.a].name << " and " << a.parts[i.b].name
+            << " overlap by about " << text_number(i.depth, output_scale(a))
+            << " in the model (planned through it)";
+      }
+      out << ".\n";
+    }
   }
   const PlanStats& s = r.stats;
   out << "AND/OR graph: " << r.graph.node_count() << " nodes, " << r.graph.arc_count()

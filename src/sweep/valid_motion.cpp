@@ -70,6 +70,21 @@ Sweeper::Sweeper(const Assembly& assembly, const SweepOptions& options)
   if (options.tolerance < 0.0 || !std::isfinite(options.tolerance))
     throw Error(assembly.source, "sweep: negative or non-finite tolerance");
   for (const Part& p : assembly.parts) boxes_.push_back(p.mesh.bounding_box());
+  const int n = static_cast<int>(assembly.parts.size());
+  for (const SweepOverlap& o : options.overlaps) {
+    if (o.a < 0 || o.a >= n || o.b < 0 || o.b >= n || o.a == o.b || !(o.depth >= 0.0) ||
+        !std::isfinite(o.depth))
+      throw Error(assembly.source, "sweep: bad overlap (" + std::to_string(o.a) + ", " +
+                                       std::to_string(o.b) + ")");
+    double& d = overlap_depth_[std::minmax(o.a, o.b)];
+    d = std::max(d, o.depth);
+  }
+}
+
+double Sweeper::pair_tolerance(int i, int j) const {
+  double tol = tolerance_ + assembly_->parts[i].mesh_deflection + assembly_->parts[j].mesh_deflection;
+  if (auto it = overlap_depth_.find(std::minmax(i, j)); it != overlap_depth_.end()) tol += it->second;
+  return tol;
 }
 
 bool Sweeper::blocks(int moving, int still, const Motion& motion) {
@@ -82,7 +97,7 @@ bool Sweeper::blocks(int moving, int still, const Motion& motion) {
                 "sweep: a " + std::string(to_string(motion.type)) + " motion cannot be swept");
   const Part& a = assembly_->parts[moving];
   const Part& b = assembly_->parts[still];
-  const double tol = tolerance_ + a.mesh_deflection + b.mesh_deflection;
+  const double tol = pair_tolerance(moving, still);
   // A little more than the tolerance, so that round-off in the box test never culls a pair the
   // exact test would call blocked.
   if (!boxes_may_meet(boxes_[moving], boxes_[still], motion,
@@ -151,12 +166,10 @@ std::optional<Motion> Sweeper::rotation_exit(const PartSet& moving, const PartSe
     for (const Vec3& e : exits) {
       bool blocked = false;
       for (std::size_t a = 0; a < moving_parts.size() && !blocked; ++a) {
-        const Part& pa = assembly_->parts[moving_parts[a]];
         for (int j : still_parts) {
-          const Part& pb = assembly_->parts[j];
           ++stats_.uncached;
-          if (sweep_detail::translation_blocks(
-                  turned[a], pb.mesh, e, tolerance_ + pa.mesh_deflection + pb.mesh_deflection)) {
+          if (sweep_detail::translation_blocks(turned[a], assembly_->parts[j].mesh, e,
+                                               pair_tolerance(moving_parts[a], j))) {
             blocked = true;
             break;
           }

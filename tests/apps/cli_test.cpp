@@ -932,6 +932,41 @@ namespace {
 // --clearance on the clevis (data/assemblies/README.md): one clearance link by default, reported
 // as type "clearance" with its gap (0.2 of play, up to the facets) and no constraint; 0 turns it
 // off and `plan` then says the product falls into two islands; a bad value is a usage error.
+// A peg drawn 0.2 too fat for its blind hole (tests/data/cli/tight-peg.grasp.json): refused by
+// default; with --allow-interference it leaves upwards through the overlap, and the operation and
+// the link say so.
+TEST(CliInterference, PlannedAnywayThroughTheOverlap) {
+  const std::string file = std::string(GRASP_TEST_DATA_DIR) + "/cli/tight-peg.grasp.json";
+  const RunResult refused = run_cli({"plan", file, "--quiet"});
+  EXPECT_NE(refused.status, 0);
+  EXPECT_NE(refused.err.find("'block' and 'peg' interpenetrate"), std::string::npos) << refused.err;
+  const RunResult r = run_cli({"plan", file, "--allow-interference", "--json", "-", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["sequence"].size(), 1u);
+  const nlohmann::json& op = j["sequence"][0];
+  EXPECT_EQ(op["through_interference"], nlohmann::json::parse("[[0, 1]]"));
+  ASSERT_EQ(op["motion"]["type"], "translation");
+  // The peg (part 1) goes up relative to the block, whichever of them moves.
+  const double z = op["motion"]["direction"][2].get<double>();
+  EXPECT_NEAR(op["moving"] == nlohmann::json::parse("[1]") ? z : -z, 1.0, 1e-9) << op;
+  const RunResult words = run_cli({"plan", file, "--allow-interference", "--quiet"});
+  ASSERT_EQ(words.status, 0) << words.err;
+  EXPECT_NE(words.out.find("block and peg overlap by about"), std::string::npos) << words.out;
+  const RunResult c = run_cli({"contacts", file, "--json", "-", "--quiet"});
+  ASSERT_EQ(c.status, 0) << c.err;
+  const nlohmann::json g = nlohmann::json::parse(c.out);
+  ASSERT_EQ(g["links"].size(), 1u);
+  bool recorded = false;
+  for (const auto& k : g["links"][0]["contacts"]) {
+    if (k["type"] != "interference") continue;
+    recorded = true;
+    EXPECT_GT(k["depth"].get<double>(), 0.15);
+    EXPECT_LT(k["depth"].get<double>(), 0.3);
+  }
+  EXPECT_TRUE(recorded) << c.out;
+}
+
 TEST(CliClearance, ClevisLinksAndIslands) {
   const std::string file = std::string(GRASP_DATA_DIR) + "/assemblies/clevis.grasp.json";
   const RunResult c = run_cli({"contacts", file, "--json", "-", "--quiet"});

@@ -9,5 +9,6 @@ grasp_test(grasp_plan_tests
   products_test.cpp
   fixtures_test.cpp
   clearance_plan_test.cpp
+  interference_plan_test.cpp
 )
 target_link_libraries(grasp_plan_tests PRIVATE grasp::plan)

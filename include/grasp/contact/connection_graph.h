@@ -26,6 +26,11 @@ namespace grasp {
 // clearance distance (a fit with play, a washer below an arm). It links them for connectivity
 // only and carries no point-plane constraint: nothing restrains them locally, and the sweeps
 // decide blocking with the real geometry.
+// `interference` is not a contact either: two parts that interpenetrate by more than the
+// tolerance, planned anyway (--allow-interference; record_interferences in
+// contact/interference.h). It carries no constraint; the sweeps take the overlap as a contact
+// region of that depth (SweepOptions::overlaps), so the pair may separate along a motion that
+// does not drive it deeper in.
 enum class ContactType {
   planar,
   cylindrical,
@@ -34,7 +39,8 @@ enum class ContactType {
   threaded,
   edge,
   point,
-  clearance
+  clearance,
+  interference
 };
 [[nodiscard]] std::string_view to_string(ContactType t);
 
@@ -64,6 +70,8 @@ struct Contact {
   // clearance: the smallest distance between the two parts; `points` holds the closest point
   // of a, then of b, and `normal` points from a towards b.
   double gap = 0.0;
+  // interference: the estimated depth of the overlap (Interference::depth); no points, no normal.
+  double depth = 0.0;
 };
 
 struct PointPlaneConstraint {
@@ -78,7 +86,8 @@ struct PointPlaneConstraint {
 
 struct Link {
   int a = -1, b = -1;  // a < b
-  // Either real contacts (with constraints), or one clearance "contact" and no constraints.
+  // Either real contacts (with constraints), or one clearance "contact" and no constraints; an
+  // interference "contact" may join either (it replaces a clearance one).
   std::vector<Contact> contacts;
   // In complementary pairs: for each contact point, first a moving against b, then b against a.
   std::vector<PointPlaneConstraint> constraints;
@@ -94,6 +103,11 @@ struct ConnectionGraph {
   // Whether the link is a clearance link (no contact, no constraint).
   [[nodiscard]] static bool is_clearance(const Link& link) {
     return link.contacts.size() == 1 && link.contacts[0].type == ContactType::clearance;
+  }
+  // Whether the contact is a real one (the thesis' kind, with constraints), not a clearance or
+  // an interference record.
+  [[nodiscard]] static bool is_contact(const Contact& c) {
+    return c.type != ContactType::clearance && c.type != ContactType::interference;
   }
   [[nodiscard]] std::size_t constraint_count() const;
 };

@@ -3,6 +3,7 @@
 //   for (const grasp::Interference& i : grasp::find_interferences(assembly))
 //     std::cerr << assembly.parts[i.a].name << " and " << assembly.parts[i.b].name
 //               << " interpenetrate by about " << i.depth << '\n';
+//   grasp::record_interferences(graph, found);  // planning anyway: the overlaps join the graph
 //
 // Touching (coplanar faces, an edge on a face, a shaft in a hole of equal radius) is not
 // interference. Detection uses the parts' meshes, so a curved surface is compared within its
@@ -25,5 +26,12 @@ struct Interference {
 // Pairs (a < b) that interpenetrate by more than the tolerance, sorted by (a, b).
 [[nodiscard]] std::vector<Interference> find_interferences(const Assembly& assembly,
                                                            const ContactOptions& options = {});
+
+// Records each interference on its pair's link, for planning anyway (--allow-interference): an
+// `interference` contact with the depth and no constraint. A clearance link of the pair (the
+// automatic clearance links overlapping islands with a gap of 0) becomes an interference link; a
+// link of real contacts keeps them and gains the record; a pair without a link gets one, since
+// parts that overlap are as connected as parts that touch. Links stay sorted by (a, b).
+void record_interferences(ConnectionGraph& graph, const std::vector<Interference>& found);
 
 }  // namespace grasp

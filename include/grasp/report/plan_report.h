@@ -15,7 +15,9 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
+#include "grasp/contact/interference.h"
 #include "grasp/model/assembly.h"
 #include "grasp/model/motion.h"
 #include "grasp/plan/planner.h"
@@ -29,6 +31,10 @@ struct PlanReportContext {
   // The up axis of the words ("from above" is the side up points to). Unset: the one the file
   // declares (Assembly::up; +y for glTF), else +z. Changes the words and the JSON's "up" only.
   std::optional<UpAxis> up;
+  // Interferences planned anyway (--allow-interference; AssemblyAnalysis::interferences): every
+  // operation that separates one of these pairs is marked, in the JSON (`through_interference`)
+  // and in the words.
+  std::vector<Interference> interferences;
 };
 
 // The up axis the report uses: context.up, else assembly.up, else +z.
@@ -51,6 +57,9 @@ void write_plan_text(std::ostream& out, const Assembly& assembly, const PlanResu
 // `up` unset: assembly.up, else +z.
 [[nodiscard]] std::string describe_assembly_step(const Assembly& assembly, const Operation& op,
                                                  std::optional<UpAxis> up = std::nullopt);
+// The interferences among `all` that an operation separates (one part moving, the other still).
+[[nodiscard]] std::vector<Interference> separated_interferences(
+    const std::vector<Interference>& all, const PartSet& moving, const PartSet& still);
 
 void write_plan_dot(std::ostream& out, const Assembly& assembly, const AndOrGraph& graph);
 

@@ -40,11 +40,23 @@
 
 namespace grasp {
 
+// A pair of parts drawn overlapping (a reported interference planned anyway), with the depth of
+// the overlap.
+struct SweepOverlap {
+  int a = -1, b = -1;
+  double depth = 0.0;
+};
+
 struct SweepOptions {
   // Length tolerance L; 0 means the default of docs/tolerances.md (1e-6 × the assembly's
   // bounding-box diagonal). A pair of parts uses L + both parts' mesh_deflection, so a faceted
   // shaft slides out of a faceted hole of the same radius.
   double tolerance = 0.0;
+  // Overlapping pairs: their overlap is a contact region, as a contact is within the tolerance,
+  // so the pair's tolerance grows by the depth. Collisions no deeper than that (the overlap the
+  // pair starts in, and its slivers as it slides out) are not blocking; a motion that drives
+  // the pair deeper into each other still is (docs/tolerances.md, "Interference").
+  std::vector<SweepOverlap> overlaps;
 };
 
 struct SweepResult {
@@ -86,12 +98,15 @@ class Sweeper {
 
   [[nodiscard]] const SweepCacheStats& stats() const { return stats_; }
   [[nodiscard]] double tolerance() const { return tolerance_; }
+  // The tolerance of one part pair: L, both mesh deflections, and any overlap's depth.
+  [[nodiscard]] double pair_tolerance(int i, int j) const;
   void clear_cache();
 
  private:
   const Assembly* assembly_;
   double tolerance_;
   std::vector<Box3> boxes_;  // per part
+  std::map<std::pair<int, int>, double> overlap_depth_;  // (a < b) → depth
   SweepCacheStats stats_;
   std::map<std::tuple<int, int, Motion>, bool> previous_sweeps_;
 };
