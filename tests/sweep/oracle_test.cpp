@@ -185,7 +185,7 @@ void compare_random_boxes(const Pose& frame, int configs, int min_each) {
     }
     ASSERT_GE(parts.size(), 2U);
     const Assembly assembly = test::make_assembly(parts);
-    Sweeper sweeper(assembly, {.tolerance = tol});
+    Sweeper sweeper(assembly, {.tolerance = tol, .overlaps = {}});
     const int n = static_cast<int>(parts.size());
     PartSet moving(n);
     for (int i = 0; i < n; ++i)
