@@ -46,6 +46,7 @@ add_library(grasp_contact
   contact/complete_assembly.cpp
   contact/planar.cpp
   contact/curved.cpp
+  contact/revolution.cpp
   contact/polyhedral.cpp
   contact/constraints.cpp
   contact/interference.cpp

@@ -56,6 +56,7 @@ grasp_test(grasp_contact_tests
   contact/examples_test.cpp
   contact/csg_contacts_test.cpp
   contact/clearance_test.cpp
+  contact/ball_contact_test.cpp
   contact/tolerance_test.cpp
 )
 grasp_test(grasp_report_tests

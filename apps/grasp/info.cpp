@@ -35,10 +35,10 @@ std::string plural(std::size_t n, const std::string& word) {
 
 // "7 faces: 6 planar, 1 cylindrical" (types in a fixed order), plus how many come from facets.
 std::string faces_text(const Part& part) {
-  constexpr std::array<SurfaceType, 5> kOrder = {SurfaceType::plane, SurfaceType::cylinder,
-                                                 SurfaceType::cone, SurfaceType::sphere,
-                                                 SurfaceType::freeform};
-  std::array<std::size_t, 5> count{};
+  constexpr std::array<SurfaceType, 6> kOrder = {SurfaceType::plane, SurfaceType::cylinder,
+                                                 SurfaceType::cone,  SurfaceType::sphere,
+                                                 SurfaceType::torus, SurfaceType::freeform};
+  std::array<std::size_t, 6> count{};
   std::size_t from_facets = 0;
   for (const AnalyticFace& f : part.faces) {
     const SurfaceType t = surface_type(f.surface);

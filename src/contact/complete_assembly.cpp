@@ -177,6 +177,14 @@ std::vector<Contact> pair_contacts(const PartFeatures& fa, const PartFeatures& f
       detail::sphere_plane_contact(context, faces.first, faces.second, true, contacts);
     } else if (ta == SurfaceType::plane && tb == SurfaceType::sphere) {
       detail::sphere_plane_contact(context, faces.first, faces.second, false, contacts);
+    } else if (ta == SurfaceType::sphere && tb == SurfaceType::sphere) {
+      // The ball is a convex one; a socket meets the other ball.
+      const auto& sa = std::get<SphericalSurface>(pa.faces[faces.first].surface);
+      detail::sphere_curved_contact(context, faces.first, faces.second, sa.convex, contacts);
+    } else if (ta == SurfaceType::sphere && tb != SurfaceType::freeform) {
+      detail::sphere_curved_contact(context, faces.first, faces.second, true, contacts);
+    } else if (tb == SurfaceType::sphere && ta != SurfaceType::freeform) {
+      detail::sphere_curved_contact(context, faces.first, faces.second, false, contacts);
     }
   }
   if (options.polyhedral_contacts) detail::polyhedral_contacts(context, pairs, contacts);

@@ -13,6 +13,7 @@ std::string_view to_string(ContactType t) {
     case ContactType::threaded: return "threaded";
     case ContactType::edge: return "edge";
     case ContactType::point: return "point";
+    case ContactType::curved: return "curved";
     case ContactType::clearance: return "clearance";
     case ContactType::interference: return "interference";
   }

@@ -38,6 +38,10 @@ void append_constraints(const Contact& contact, int a, int b,
     case ContactType::point:
       for (const Vec3& p : contact.points) add(p, contact.normal);
       break;
+    case ContactType::curved:
+      for (std::size_t i = 0; i < contact.points.size() && i < contact.normals.size(); ++i)
+        add(contact.points[i], contact.normals[i]);
+      break;
     case ContactType::clearance:
     case ContactType::interference:
       break;  // connectivity only: no constraint

@@ -27,6 +27,8 @@ PartSymmetry part_symmetry(const Part& part, double tolerance, double angular_to
       axes.push_back({c->axis_point, c->axis.normalized()});
     } else if (const auto* k = std::get_if<ConicalSurface>(&face.surface)) {
       axes.push_back({k->apex, k->axis.normalized()});
+    } else if (const auto* t = std::get_if<ToroidalSurface>(&face.surface)) {
+      axes.push_back({t->center, t->axis.normalized()});
     } else if (const auto* s = std::get_if<SphericalSurface>(&face.surface)) {
       centers.push_back(s->center);
     } else if (const auto* p = std::get_if<PlanarSurface>(&face.surface)) {

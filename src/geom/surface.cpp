@@ -12,6 +12,7 @@ SurfaceType surface_type(const Surface& s) {
     case 1: return SurfaceType::cylinder;
     case 2: return SurfaceType::cone;
     case 3: return SurfaceType::sphere;
+    case 4: return SurfaceType::torus;
     default: return SurfaceType::freeform;
   }
 }
@@ -22,6 +23,7 @@ std::string_view to_string(SurfaceType t) {
     case SurfaceType::cylinder: return "cylindrical";
     case SurfaceType::cone: return "conical";
     case SurfaceType::sphere: return "spherical";
+    case SurfaceType::torus: return "toroidal";
     case SurfaceType::freeform: return "freeform";
   }
   return "freeform";
@@ -47,6 +49,10 @@ void transform(Surface& s, const Pose& pose) {
           f.ref = r * f.ref;
         } else if constexpr (std::is_same_v<T, SphericalSurface>) {
           f.center = pose.apply(f.center);
+        } else if constexpr (std::is_same_v<T, ToroidalSurface>) {
+          f.center = pose.apply(f.center);
+          f.axis = r * f.axis;
+          f.ref = r * f.ref;
         }
       },
       s);

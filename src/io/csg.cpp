@@ -12,7 +12,9 @@
 #include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
+#include <BRepPrimAPI_MakeRevol.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepPrimAPI_MakeTorus.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp_Explorer.hxx>
@@ -21,6 +23,7 @@
 #include <TopoDS_Wire.hxx>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "grasp/model/error.h"
@@ -87,6 +90,32 @@ TopoDS_Shape extrusion(const CsgNode& node, const CsgContext& ctx) {
   return prism.Shape();
 }
 
+// A closed profile in the (radius, z) half-plane turned about the z axis: shafts, rings, races.
+TopoDS_Shape revolve(const CsgNode& node, const CsgContext& ctx) {
+  if (node.points.size() < 3) fail(ctx, node, "points needs at least 3 points");
+  if (!(std::abs(signed_area(node.points)) > 0.0)) fail(ctx, node, "points encloses no area");
+  for (std::size_t i = 0; i < node.points.size(); ++i) {
+    if (node.points[i].x() < 0.0) {
+      throw Error(ctx.file, "part '" + ctx.part + "': a revolve profile lies in the half-plane " +
+                                "radius >= 0, got radius " + num(node.points[i].x()) + " at " +
+                                node.where + "/points/" + std::to_string(i));
+    }
+  }
+  if (!(node.angle > 0.0 && node.angle <= 360.0))
+    fail(ctx, node, "angle must be in (0, 360] degrees, got " + num(node.angle));
+  // The profile in the xz plane (x = radius), counter-clockwise seen from -y so that the face's
+  // normal is -y: any orientation makes a valid face; MakeRevol sweeps it either way.
+  BRepBuilderAPI_MakePolygon wire;
+  for (const Vec2& p : node.points) wire.Add(gp_Pnt(p.x(), 0.0, p.y()));
+  wire.Close();
+  BRepBuilderAPI_MakeFace face(wire.Wire(), true);
+  if (!face.IsDone()) fail(ctx, node, "the revolve's profile is not a valid face");
+  BRepPrimAPI_MakeRevol make(face.Face(), gp_Ax1(gp::Origin(), gp::DZ()),
+                             node.angle * std::numbers::pi / 180.0, true);
+  if (!make.IsDone()) fail(ctx, node, "the revolve failed");
+  return make.Shape();
+}
+
 TopoDS_Shape primitive(const CsgNode& node, const CsgContext& ctx) {
   switch (node.kind) {
     case CsgKind::box: {
@@ -129,8 +158,18 @@ TopoDS_Shape primitive(const CsgNode& node, const CsgContext& ctx) {
     case CsgKind::sphere:
       require_positive(ctx, node, "radius", node.radius);
       return BRepPrimAPI_MakeSphere(gp_Pnt(0, 0, 0), node.radius).Shape();
+    case CsgKind::torus:
+      require_positive(ctx, node, "major_radius", node.major_radius);
+      require_positive(ctx, node, "minor_radius", node.minor_radius);
+      if (node.minor_radius >= node.major_radius)
+        fail(ctx, node, "a torus needs minor_radius < major_radius (the tube would cross the axis)");
+      return BRepPrimAPI_MakeTorus(gp_Ax2(gp::Origin(), gp::DZ()), node.major_radius,
+                                   node.minor_radius)
+          .Shape();
     case CsgKind::extrusion:
       return extrusion(node, ctx);
+    case CsgKind::revolve:
+      return revolve(node, ctx);
     default:
       fail(ctx, node, "internal error: not a primitive");
   }

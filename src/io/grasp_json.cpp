@@ -179,6 +179,25 @@ CsgNode csg_node(const json& v, const Where& w) {
     fields({"radius"});
     node.kind = CsgKind::sphere;
     node.radius = positive(required(v, "radius", w), w.at("radius"));
+  } else if (type == "torus") {
+    fields({"major_radius", "minor_radius"});
+    node.kind = CsgKind::torus;
+    node.major_radius = positive(required(v, "major_radius", w), w.at("major_radius"));
+    node.minor_radius = positive(required(v, "minor_radius", w), w.at("minor_radius"));
+    if (node.minor_radius >= node.major_radius)
+      w.at("minor_radius").fail("a torus needs minor_radius < major_radius");
+  } else if (type == "revolve") {
+    fields({"points", "angle"});
+    node.kind = CsgKind::revolve;
+    node.points = polygon(required(v, "points", w), w.at("points"));
+    for (std::size_t i = 0; i < node.points.size(); ++i) {
+      if (node.points[i].x() < 0.0)
+        w.at("points").at(i).fail("a revolve profile point needs radius >= 0");
+    }
+    if (const json* a = optional(v, "angle")) {
+      node.angle = number(*a, w.at("angle"));
+      if (!(node.angle > 0.0 && node.angle <= 360.0)) w.at("angle").fail("expected degrees in (0, 360]");
+    }
   } else if (type == "extrusion") {
     fields({"points", "holes", "height", "center"});
     node.kind = CsgKind::extrusion;
@@ -201,7 +220,8 @@ CsgNode csg_node(const json& v, const Where& w) {
       node.children.push_back(csg_node(of[i], w.at("of").at(i)));
   } else {
     w.fail("unknown primitive '" + type +
-           "' (expected box, cylinder, cone, sphere, extrusion, union, difference, intersection)");
+           "' (expected box, cylinder, cone, sphere, torus, extrusion, revolve, union, difference, "
+           "intersection)");
   }
   node.placement = placement(v, w);
   return node;

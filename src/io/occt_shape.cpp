@@ -19,6 +19,7 @@
 #include <Poly_PolygonOnTriangulation.hxx>
 #include <Poly_Triangulation.hxx>
 #include <Standard_Failure.hxx>
+#include <gp_Torus.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Edge.hxx>
@@ -197,6 +198,25 @@ Surface classify(const TopoDS_Face& face, const Handle(Poly_Triangulation) & tri
       const double tol = 1e-9;
       s.full = wires == 1 && f.u1 - f.u0 >= kTwoPi - tol && f.v0 <= -0.5 * std::numbers::pi + tol &&
                f.v1 >= 0.5 * std::numbers::pi - tol;
+      return s;
+    }
+    case GeomAbs_Torus: {
+      const gp_Torus tor = surf.Torus();
+      const gp_Ax3& ax = tor.Position();
+      ToroidalSurface s;
+      s.center = to_vec(ax.Location());
+      s.axis = to_vec(ax.Direction());
+      s.ref = to_vec(ax.XDirection());
+      s.major_radius = tor.MajorRadius();
+      s.minor_radius = tor.MinorRadius();
+      s.angles = angular_range(f.u0, f.u1, ax, s.axis);
+      // P(u, v) = L + (R + r cos v)(cos u X + sin u Y) + r sin v Z: the tube's centre circle
+      // point nearest the face's point decides which way the outward normal points.
+      const Vec3 p = to_vec(f.point);
+      const Vec3 out = radial(p - s.center, s.axis);
+      const Vec3 on_circle =
+          s.center + (out.norm() > 0.0 ? Vec3(out.normalized() * s.major_radius) : Vec3::Zero());
+      s.convex = f.normal.dot(p - on_circle) > 0.0;
       return s;
     }
     default:

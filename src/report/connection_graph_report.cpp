@@ -21,6 +21,19 @@ using report_detail::vec;
 
 bool has_axis(ContactType t) { return t == ContactType::cylindrical || t == ContactType::threaded; }
 
+// "sphere", "torus", ...: the surface as the name of a shape, for a curved contact's pair.
+std::string_view surface_word(SurfaceType t) {
+  switch (t) {
+    case SurfaceType::plane: return "plane";
+    case SurfaceType::cylinder: return "cylinder";
+    case SurfaceType::cone: return "cone";
+    case SurfaceType::sphere: return "sphere";
+    case SurfaceType::torus: return "torus";
+    case SurfaceType::freeform: return "freeform";
+  }
+  return "freeform";
+}
+
 ordered_json contact_json(const Contact& c, const Link& link, double scale) {
   ordered_json j;
   j["type"] = std::string(to_string(c.type));
@@ -28,10 +41,20 @@ ordered_json contact_json(const Contact& c, const Link& link, double scale) {
     j["depth"] = number(c.depth, scale);
     return j;
   }
-  if (!has_axis(c.type)) j["normal"] = direction(c.normal);
+  if (c.type == ContactType::curved) {
+    j["surfaces"] = {std::string(surface_word(c.surfaces[0])),
+                     std::string(surface_word(c.surfaces[1]))};
+  } else if (!has_axis(c.type)) {
+    j["normal"] = direction(c.normal);
+  }
   ordered_json points = ordered_json::array();
   for (const Vec3& p : c.points) points.push_back(vec(p, scale));
   j["points"] = std::move(points);
+  if (c.type == ContactType::curved) {
+    ordered_json normals = ordered_json::array();
+    for (const Vec3& n : c.normals) normals.push_back(direction(n));
+    j["normals"] = std::move(normals);
+  }
   if (has_axis(c.type)) {
     j["axis_point"] = vec(c.axis_point, scale);
     j["axis"] = direction(c.axis);
@@ -92,6 +115,12 @@ std::string describe(const Contact& c, const Link& link, int self, const Assembl
     case ContactType::sphere_plane:
     case ContactType::point:
       s += ", normal " + fmt(n, 1.0) + at();
+      break;
+    case ContactType::curved:
+      s = std::string(surface_word(c.surfaces[flip ? 1 : 0])) + "–" +
+          std::string(surface_word(c.surfaces[flip ? 0 : 1])) + " contact, " +
+          std::to_string(c.points.size()) + " point" + (c.points.size() == 1 ? "" : "s") +
+          (c.points.size() == 1 ? at() : std::string());
       break;
     case ContactType::clearance:
       s = "clearance of " + fmt(c.gap, scale) + " (no contact; linked for connectivity only)";

@@ -12,6 +12,7 @@
 
 #include "grasp/geom/mesh.h"
 #include "grasp/io/load.h"
+#include "support/files.h"
 #include "grasp/model/error.h"
 #include "support/files.h"
 
@@ -446,6 +447,46 @@ TEST(GraspJson, PrimitivesExtrusionAndIntersection) {
   EXPECT_EQ(a.threads[0].hand, Hand::left);
 }
 
+// A revolved ring 10 ≤ r ≤ 14, |z| ≤ 4, minus a torus (centre circle 16, tube 3): a groove 1 deep
+// in the outer face. Faces: the two annular planes, the inner cylinder, the outer cylinder above
+// and below the groove, and the groove, a concave torus about +z through the origin (its outward normal points to the tube's
+// centre). Volume: π(14² − 10²)·8 minus the part of the tube inside r ≤ 14, a circular segment of
+// the tube's cross-section (height 1, radius 3) swept about the axis at its centroid's radius.
+TEST(GraspJson, RevolveAndTorus) {
+  const test::TempDir dir("grasp_json_revolve");
+  const std::string file = dir.file("race.grasp.json", R"({"name": "race", "parts": [
+      {"name": "race", "shape": {"type": "difference", "of": [
+        {"type": "revolve", "points": [[10, -4], [14, -4], [14, 4], [10, 4]]},
+        {"type": "torus", "major_radius": 16, "minor_radius": 3}]}}]})");
+  const LoadResult loaded = load_assembly(file);
+  ASSERT_EQ(loaded.assembly.parts.size(), 1u);
+  const Part& race = loaded.assembly.parts[0];
+  check_part(race);
+  EXPECT_EQ(count_type(race, SurfaceType::plane), 2);
+  EXPECT_EQ(count_type(race, SurfaceType::cylinder), 3);  // the groove splits the outer one
+  ASSERT_EQ(count_type(race, SurfaceType::torus), 1);
+  for (const AnalyticFace& f : race.faces) {
+    if (const auto* t = std::get_if<ToroidalSurface>(&f.surface)) {
+      EXPECT_LT(t->center.norm(), 1e-9);
+      EXPECT_NEAR(std::abs(t->axis.z()), 1.0, 1e-12);
+      EXPECT_NEAR(t->major_radius, 16.0, 1e-12);
+      EXPECT_NEAR(t->minor_radius, 3.0, 1e-12);
+      EXPECT_FALSE(t->convex);
+      EXPECT_TRUE(t->angles.full());
+    }
+  }
+  // Segment of a circle of radius 3 cut by a chord 1 from its edge: half-angle θ = acos(2/3),
+  // area 9(θ − sin θ cos θ); its centroid lies 2·3·sin³θ / (3(θ − sin θ cos θ)) from the tube's
+  // centre, towards the axis (Pappus).
+  const double th = std::acos(2.0 / 3.0);
+  const double seg = 9.0 * (th - std::sin(th) * std::cos(th));
+  const double centroid =
+      16.0 - 2.0 * 3.0 * std::pow(std::sin(th), 3) / (3.0 * (th - std::sin(th) * std::cos(th)));
+  const double volume = std::numbers::pi * (14.0 * 14.0 - 10.0 * 10.0) * 8.0 -
+                        2.0 * std::numbers::pi * centroid * seg;
+  EXPECT_NEAR(race.mesh.volume(), volume, 2e-3 * volume);
+}
+
 TEST(GraspJson, FileParts) {
   // Parts from files, placed by poses: a CAD file with one part keeps the JSON name, a file with
   // two parts gives "<name>/<inner name>".
@@ -520,7 +561,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"syntax.grasp.json", "line 3, column 18: syntax error"},
         BadCase{"unknown_primitive.grasp.json",
                 "part 'peg': unknown primitive 'cilinder' (expected box, cylinder, cone, sphere, "
-                "extrusion, union, difference, intersection) at /parts/1/shape"},
+                "torus, extrusion, revolve, union, difference, intersection) at /parts/1/shape"},
+        BadCase{"fat_torus.grasp.json",
+                "part 'ring': a torus needs minor_radius < major_radius at /parts/0/shape/minor_radius"},
+        BadCase{"revolve_across_axis.grasp.json",
+                "part 'shaft': a revolve profile point needs radius >= 0 at /parts/0/shape/points/1"},
         BadCase{"missing_field.grasp.json", "part 'peg': missing field 'height' at /parts/0/shape"},
         BadCase{"duplicate.grasp.json",
                 "part 'a': duplicate part name (also part 0) at /parts/1/name"},

@@ -10,6 +10,7 @@
 // Every contact point gives two complementary constraints, one for each part moving.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -39,6 +40,7 @@ enum class ContactType {
   threaded,
   edge,
   point,
+  curved,
   clearance,
   interference
 };
@@ -67,6 +69,11 @@ struct Contact {
   Vec3 ref = Vec3::Zero();
   std::vector<AngularRange> arcs;
   double area = 0.0;  // planar, cylindrical, threaded: area of the common surface
+  // curved: a ball against a curved face (a bore, a seat, a groove, a ball, a socket): the
+  // contact points in `points` with a's outward normal at each in `normals`, and the two faces'
+  // surface types (a's first); `normal` is the first point's normal.
+  std::vector<Vec3> normals;
+  std::array<SurfaceType, 2> surfaces{SurfaceType::sphere, SurfaceType::sphere};
   // clearance: the smallest distance between the two parts; `points` holds the closest point
   // of a, then of b, and `normal` points from a towards b.
   double gap = 0.0;

@@ -74,13 +74,29 @@ struct SphericalSurface {
   bool full = false;
 };
 
-// A face whose surface is none of the above (B-spline, torus, ...); only its triangles are used.
+// Part of a torus: the tube of radius `minor_radius` about the circle of radius `major_radius`
+// centred at `center` in the plane ⟂ unit `axis`. A point is (θ, φ): θ about the axis from `ref`
+// (counter-clockwise about it), φ about the tube from the outward radial direction towards +axis.
+// `convex` is true when the outward normal points away from the tube's centre circle (an O-ring,
+// a fillet on a shaft's shoulder), false when towards it (a bearing race's groove). The face's
+// extent in θ is `angles`; its extent in φ is its triangles.
+struct ToroidalSurface {
+  Vec3 center = Vec3::Zero();
+  Vec3 axis = Vec3::UnitZ();
+  Vec3 ref = Vec3::UnitX();
+  double major_radius = 2.0;
+  double minor_radius = 1.0;
+  AngularRange angles{0.0, 6.283185307179586};
+  bool convex = true;
+};
+
+// A face whose surface is none of the above (B-spline, ...); only its triangles are used.
 struct FreeformSurface {};
 
-using Surface =
-    std::variant<PlanarSurface, CylindricalSurface, ConicalSurface, SphericalSurface, FreeformSurface>;
+using Surface = std::variant<PlanarSurface, CylindricalSurface, ConicalSurface, SphericalSurface,
+                             ToroidalSurface, FreeformSurface>;
 
-enum class SurfaceType { plane, cylinder, cone, sphere, freeform };
+enum class SurfaceType { plane, cylinder, cone, sphere, torus, freeform };
 
 [[nodiscard]] SurfaceType surface_type(const Surface& s);
 [[nodiscard]] std::string_view to_string(SurfaceType t);

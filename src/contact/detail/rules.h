@@ -42,6 +42,13 @@ void cylinder_plane_contact(const RuleContext& c, int face_a, int face_b, bool a
 void sphere_plane_contact(const RuleContext& c, int face_a, int face_b, bool a_is_sphere,
                           std::vector<Contact>& out);
 
+// A ball against a cylinder, cone, torus or sphere face (a ball in a bore, a seat, a groove, a
+// socket; on a shaft, a cone, an O-ring, another ball): points, rings, arcs or a patch, each
+// sample with the other face's normal (revolution.cpp). `a_is_sphere` says which face is the
+// ball (a convex sphere).
+void sphere_curved_contact(const RuleContext& c, int face_a, int face_b, bool a_is_sphere,
+                           std::vector<Contact>& out);
+
 // Polyhedral contacts between facets that are not face–face (thesis §3.1.3): a convex edge of
 // one part in a planar face of the other (edge–face, also convex edge–concave edge), and a convex
 // vertex in a face (vertex–face, also convex vertex–concave edge or vertex). Aligned convex edges

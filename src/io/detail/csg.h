@@ -21,11 +21,24 @@
 
 namespace grasp::detail {
 
-enum class CsgKind { box, cylinder, cone, sphere, extrusion, union_of, difference, intersection };
+enum class CsgKind {
+  box,
+  cylinder,
+  cone,
+  sphere,
+  torus,
+  extrusion,
+  revolve,
+  union_of,
+  difference,
+  intersection
+};
 
 // One node of a CSG tree. Primitives are built in their own frame (box: corner at the origin,
 // edges along +x, +y, +z; cylinder and cone: base disc at z = 0, along +z; sphere: centred at
-// the origin; extrusion: polygon in the z = 0 plane, swept along +z), `center` moves a box,
+// the origin; torus: centred at the origin about the z axis; extrusion: polygon in the z = 0
+// plane, swept along +z; revolve: polygon in the (radius, z) half-plane, turned about the z axis
+// by `angle` from the +x side counter-clockwise), `center` moves a box,
 // cylinder, cone or extrusion so that its bounding box is centred at the origin, and then
 // `placement` places the node in its parent's frame.
 struct CsgNode {
@@ -33,8 +46,12 @@ struct CsgNode {
   Vec3 size = Vec3::Ones();                 // box
   double radius = 1.0;                      // cylinder, sphere
   double radius1 = 1.0, radius2 = 0.0;      // cone: base and top radii (one may be 0)
+  double major_radius = 2.0;                // torus: radius of the tube's centre circle
+  double minor_radius = 1.0;                // torus: radius of the tube
+  double angle = 360.0;                     // revolve: degrees, in (0, 360]
   double height = 1.0;                      // cylinder, cone, extrusion
-  Polygon2 points;                          // extrusion: outer boundary (any orientation)
+  Polygon2 points;                          // extrusion: outer boundary (any orientation);
+                                            // revolve: the profile, (radius ≥ 0, z) points
   std::vector<Polygon2> holes;              // extrusion: holes inside the outer boundary
   bool center = false;
   std::vector<CsgNode> children;            // Booleans: difference = first minus the rest

@@ -1,0 +1,228 @@
+// A ball against curved faces (src/contact/revolution.cpp): positive and negative cases in the
+// manner of the thesis' fig. A.3 — the exact surfaces touch, or they do not although their boxes,
+// axes or radii suggest it. Expectations come from the numbers of each model, worked out below.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "grasp/contact/connection_graph.h"
+#include "grasp/io/load.h"
+#include "grasp/motion/local_freedom.h"
+#include "support/files.h"
+
+namespace grasp {
+namespace {
+
+// Parts given as .grasp.json shapes, loaded through OpenCASCADE so the faces are exact.
+Assembly load(const std::string& parts_json) {
+  const test::TempDir dir("grasp_ball_contact");
+  const std::string file =
+      dir.file("m.grasp.json", R"({"name": "m", "units": "mm", "parts": [)" + parts_json + "]}");
+  return load_assembly(file).assembly;
+}
+
+const Contact* curved(const ConnectionGraph& g, int i, int j) {
+  const Link* l = g.find(i, j);
+  if (l == nullptr) return nullptr;
+  for (const Contact& c : l->contacts)
+    if (c.type == ContactType::curved) return &c;
+  return nullptr;
+}
+
+ContactOptions no_clearance() {
+  ContactOptions o;
+  o.clearance = 0.0;
+  return o;
+}
+
+PartSet just(int n, int i) { return PartSet::of(n, {i}); }
+
+const std::string kBall5 = R"({"name": "ball", "shape": {"type": "sphere", "radius": 5,
+                              "translation": [0, 0, 10]}})";
+
+// A 40 × 40 × 20 block (z 0..20) with a through bore of radius 5 on the z axis; a ball of radius
+// 5 centred on the axis at z = 10 touches the bore along its equator: a ring of 24 samples, every
+// normal (the bore's outward normal, towards the axis) horizontal. The ball may slide along the
+// axis both ways and nowhere else: a line.
+TEST(BallContact, BallInABoreOfItsRadiusTouchesAlongARing) {
+  const Assembly a = load(R"({"name": "block", "shape": {"type": "difference", "of": [
+      {"type": "box", "size": [40, 40, 20], "translation": [-20, -20, 0]},
+      {"type": "cylinder", "radius": 5, "height": 20}]}}, )" + kBall5);
+  const ConnectionGraph g = complete_assembly(a);
+  const Contact* c = curved(g, 0, 1);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->surfaces[0], SurfaceType::cylinder);
+  EXPECT_EQ(c->surfaces[1], SurfaceType::sphere);
+  ASSERT_EQ(c->points.size(), 24u);
+  for (std::size_t i = 0; i < c->points.size(); ++i) {
+    const Vec3& p = c->points[i];
+    EXPECT_NEAR(p.z(), 10.0, 1e-9);
+    EXPECT_NEAR(std::hypot(p.x(), p.y()), 5.0, 1e-9);
+    // The block's outward normal at the bore points to the axis.
+    EXPECT_NEAR(c->normals[i].dot(Vec3(-p.x(), -p.y(), 0).normalized()), 1.0, 1e-9);
+  }
+  const TranslationCone t = translational_freedom(g, just(2, 1));
+  EXPECT_EQ(t.kind, TranslationCone::Kind::line) << to_string(t.kind);
+  EXPECT_TRUE(t.contains({0, 0, 1}));
+  EXPECT_TRUE(t.contains({0, 0, -1}));
+  EXPECT_FALSE(t.contains({1, 0, 0}));
+}
+
+// The same ball 2 above the block's top (centre at z = 22): its equator is above the bore and the
+// bore's rim is √(5² + 2²) ≈ 5.39 from its centre. The radii and the axis agree, the faces do not
+// meet: no contact (the analogue of fig. A.3a).
+TEST(BallContact, BallAboveTheBoreDoesNotTouchIt) {
+  const Assembly a = load(R"({"name": "block", "shape": {"type": "difference", "of": [
+      {"type": "box", "size": [40, 40, 20], "translation": [-20, -20, 0]},
+      {"type": "cylinder", "radius": 5, "height": 20}]}},
+      {"name": "ball", "shape": {"type": "sphere", "radius": 5, "translation": [0, 0, 22]}})");
+  const ConnectionGraph g = complete_assembly(a, no_clearance());
+  EXPECT_EQ(curved(g, 0, 1), nullptr);
+}
+
+// A ball of radius 4 in the same bore, off the axis by 1 (centre (1, 0, 10)): it touches the
+// wall at the one point (5, 0, 10), normal (−1, 0, 0). A ball of radius 3.9 there touches nothing.
+TEST(BallContact, SmallerBallAgainstTheBoreWallTouchesAtAPoint) {
+  const std::string block = R"({"name": "block", "shape": {"type": "difference", "of": [
+      {"type": "box", "size": [40, 40, 20], "translation": [-20, -20, 0]},
+      {"type": "cylinder", "radius": 5, "height": 20}]}}, )";
+  const Assembly a = load(block + R"({"name": "ball", "shape": {"type": "sphere", "radius": 4,
+                                      "translation": [1, 0, 10]}})");
+  const ConnectionGraph g = complete_assembly(a, no_clearance());
+  const Contact* c = curved(g, 0, 1);
+  ASSERT_NE(c, nullptr);
+  ASSERT_EQ(c->points.size(), 1u);
+  EXPECT_LT((c->points[0] - Vec3(5, 0, 10)).norm(), 1e-9);
+  EXPECT_LT((c->normals[0] - Vec3(-1, 0, 0)).norm(), 1e-9);
+  const Assembly b = load(block + R"({"name": "ball", "shape": {"type": "sphere", "radius": 3.9,
+                                      "translation": [1, 0, 10]}})");
+  EXPECT_EQ(curved(complete_assembly(b, no_clearance()), 0, 1), nullptr);
+}
+
+// A 45° conical seat: a block (z 0..20) minus a cone from radius 0 at z = 10 to radius 10 at
+// z = 20 (apex on the axis at z = 10). A ball of radius 5 on the axis touches the seat where its
+// distance to the generator is 5: centre at z = 10 + 5√2, contact ring of radius 5·cos 45° =
+// 3.54 at z = 10 + 5√2 − 5 sin 45° = 10 + 2.5√2. The seat's normals point up and in at 45°, so
+// the ball may leave within the 45° cone about +z (24 facets of it): up yes, sideways no.
+TEST(BallContact, BallInAConicalSeatTouchesAlongARing) {
+  const double zc = 10.0 + 5.0 * std::sqrt(2.0);
+  const Assembly a = load(R"({"name": "block", "shape": {"type": "difference", "of": [
+      {"type": "box", "size": [40, 40, 20], "translation": [-20, -20, 0]},
+      {"type": "cone", "radius1": 0, "radius2": 10, "height": 10, "translation": [0, 0, 10]}]}},
+      {"name": "ball", "shape": {"type": "sphere", "radius": 5, "translation": [0, 0, )" +
+                          std::to_string(zc) + "]}}");
+  const ConnectionGraph g = complete_assembly(a);
+  const Contact* c = curved(g, 0, 1);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->surfaces[0], SurfaceType::cone);
+  ASSERT_EQ(c->points.size(), 24u);
+  for (const Vec3& p : c->points) {
+    EXPECT_NEAR(p.z(), 10.0 + 2.5 * std::sqrt(2.0), 1e-6);
+    EXPECT_NEAR(std::hypot(p.x(), p.y()), 2.5 * std::sqrt(2.0), 1e-6);
+  }
+  const TranslationCone t = translational_freedom(g, just(2, 1));
+  EXPECT_EQ(t.kind, TranslationCone::Kind::pointed) << to_string(t.kind);
+  EXPECT_TRUE(t.contains({0, 0, 1}));
+  EXPECT_TRUE(t.contains(Vec3(0.5, 0, 1).normalized()));
+  EXPECT_FALSE(t.contains({1, 0, 0}));
+  EXPECT_FALSE(t.contains({0, 0, -1}));
+}
+
+// An inner race: the ring 10 ≤ r ≤ 14, |z| ≤ 4, minus a torus of centre-circle radius 16 and
+// tube radius 3 (a groove 1 deep in the ring's outer face). A ball of radius 3 centred on the
+// groove's centre circle at (16, 0, 0) lies in the groove conformally: it touches the arc of the
+// tube circle inside the ring, 16 + 3 cos φ ≤ 14, i.e. φ from 131.8° to 228.2° — samples at
+// 135°, 150°, …, 225°: 7 points, each normal pointing at the ball's centre. The ball may leave
+// outwards (+x) and roll along the groove (±y, first order), not move along the axis or inwards.
+TEST(BallContact, BallInAConformalGrooveTouchesAlongAnArc) {
+  const Assembly a = load(R"({"name": "race", "shape": {"type": "difference", "of": [
+      {"type": "revolve", "points": [[10, -4], [14, -4], [14, 4], [10, 4]]},
+      {"type": "torus", "major_radius": 16, "minor_radius": 3}]}},
+      {"name": "ball", "shape": {"type": "sphere", "radius": 3, "translation": [16, 0, 0]}})");
+  const ConnectionGraph g = complete_assembly(a);
+  const Contact* c = curved(g, 0, 1);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->surfaces[0], SurfaceType::torus);
+  ASSERT_EQ(c->points.size(), 7u);
+  for (std::size_t i = 0; i < c->points.size(); ++i) {
+    EXPECT_NEAR((c->points[i] - Vec3(16, 0, 0)).norm(), 3.0, 1e-9);
+    EXPECT_LE(c->points[i].x(), 14.0 + 1e-9);
+    EXPECT_NEAR(c->normals[i].dot((Vec3(16, 0, 0) - c->points[i]).normalized()), 1.0, 1e-9);
+  }
+  const TranslationCone t = translational_freedom(g, just(2, 1));
+  EXPECT_TRUE(t.contains({1, 0, 0}));
+  EXPECT_TRUE(t.contains({0, 1, 0}));
+  EXPECT_FALSE(t.contains({0, 0, 1}));
+  EXPECT_FALSE(t.contains({0, 0, -1}));
+  EXPECT_FALSE(t.contains({-1, 0, 0}));
+}
+
+// The same race with a ball of radius 2.5 at (15.5, 0, 0): not conformal; its centre is 0.5 =
+// 3 − 2.5 from the tube's centre (16, 0, 0), so it touches the groove at the one point where the
+// line from the tube's centre through the ball's meets the tube: (13, 0, 0), normal +x. A ball of
+// radius 2.5 centred at (16, 0, 0) touches nothing (0.5 from the groove all round).
+TEST(BallContact, SmallerBallInTheGrooveTouchesAtItsBottom) {
+  const std::string race = R"({"name": "race", "shape": {"type": "difference", "of": [
+      {"type": "revolve", "points": [[10, -4], [14, -4], [14, 4], [10, 4]]},
+      {"type": "torus", "major_radius": 16, "minor_radius": 3}]}}, )";
+  const Assembly a = load(race + R"({"name": "ball", "shape": {"type": "sphere", "radius": 2.5,
+                                     "translation": [15.5, 0, 0]}})");
+  const ConnectionGraph g = complete_assembly(a, no_clearance());
+  const Contact* c = curved(g, 0, 1);
+  ASSERT_NE(c, nullptr);
+  ASSERT_EQ(c->points.size(), 1u);
+  EXPECT_LT((c->points[0] - Vec3(13, 0, 0)).norm(), 1e-9);
+  EXPECT_LT((c->normals[0] - Vec3(1, 0, 0)).norm(), 1e-9);
+  const Assembly b = load(race + R"({"name": "ball", "shape": {"type": "sphere", "radius": 2.5,
+                                     "translation": [16, 0, 0]}})");
+  EXPECT_EQ(curved(complete_assembly(b, no_clearance()), 0, 1), nullptr);
+}
+
+// Two balls of radius 5 and 3 with centres 8 apart touch at one point on the line of centres;
+// 8.1 apart they do not.
+TEST(BallContact, TwoBallsTouchAtOnePoint) {
+  const Assembly a = load(R"({"name": "big", "shape": {"type": "sphere", "radius": 5}},
+      {"name": "small", "shape": {"type": "sphere", "radius": 3, "translation": [0, 8, 0]}})");
+  const ConnectionGraph g = complete_assembly(a);
+  const Contact* c = curved(g, 0, 1);
+  ASSERT_NE(c, nullptr);
+  ASSERT_EQ(c->points.size(), 1u);
+  EXPECT_LT((c->points[0] - Vec3(0, 5, 0)).norm(), 1e-9);
+  EXPECT_LT((c->normals[0] - Vec3(0, 1, 0)).norm(), 1e-9);  // the big ball's outward normal
+  const Assembly b = load(R"({"name": "big", "shape": {"type": "sphere", "radius": 5}},
+      {"name": "small", "shape": {"type": "sphere", "radius": 3, "translation": [0, 8.1, 0]}})");
+  EXPECT_EQ(curved(complete_assembly(b, no_clearance()), 0, 1), nullptr);
+}
+
+// A ball of radius 5 sunk to its centre in a hemispherical socket of radius 5 cut into a block's
+// top face (z 0..10, socket centre (0, 0, 10)): the socket's whole face touches; its samples'
+// normals point at the centre, from every direction of the lower hemisphere, so the ball may
+// leave only upwards — straight up, or tilted up to the socket's rim (the horizontal). A socket
+// of radius 5.1 about the same centre does not touch the ball.
+TEST(BallContact, BallInASocketOfItsRadiusTouchesTheWholeFace) {
+  const auto model = [](double socket) {
+    return load(R"({"name": "block", "shape": {"type": "difference", "of": [
+        {"type": "box", "size": [40, 40, 10], "translation": [-20, -20, 0]},
+        {"type": "sphere", "radius": )" + std::to_string(socket) +
+                R"(, "translation": [0, 0, 10]}]}},
+        {"name": "ball", "shape": {"type": "sphere", "radius": 5, "translation": [0, 0, 10]}})");
+  };
+  const Assembly a = model(5.0);
+  const ConnectionGraph g = complete_assembly(a);
+  const Contact* c = curved(g, 0, 1);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->points.size(), 24u);
+  for (std::size_t i = 0; i < c->points.size(); ++i) {
+    EXPECT_NEAR((c->points[i] - Vec3(0, 0, 10)).norm(), 5.0, 1e-9);
+    EXPECT_LE(c->points[i].z(), 10.0 + 1e-6);
+  }
+  const TranslationCone t = translational_freedom(g, just(2, 1));
+  EXPECT_TRUE(t.contains({0, 0, 1}));
+  EXPECT_FALSE(t.contains({0, 0, -1}));
+  EXPECT_FALSE(t.contains(Vec3(1, 0, -0.2).normalized()));
+  EXPECT_EQ(curved(complete_assembly(model(5.1), no_clearance()), 0, 1), nullptr);
+}
+
+}  // namespace
+}  // namespace grasp
