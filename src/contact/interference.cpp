@@ -2,15 +2,17 @@
 //
 // Two tests, both local to where the parts' boxes overlap:
 //  - samples of each part's surface (vertices, edge midpoints, triangle centroids) that lie inside
-//    the other part (ray parity) farther than the threshold from its surface: this finds a part
-//    sunk into, pushed through, or wholly inside another, and is exact at the sample points;
+//    the other part (ray parity; five rays must agree for an open mesh) farther than the
+//    threshold from its surface: this finds a part sunk into, pushed through, or wholly inside
+//    another, and is exact at the sample points;
 //  - surfaces that cross transversally: a triangle pair whose common segment passes through the
 //    interior of both triangles (touching surfaces meet only on edges or in a plane), probed
 //    into the wedge behind both faces (probe_wedge), which finds crossed bars whose vertices all
 //    lie outside each other. The threshold is the tolerance plus both parts' mesh deflection.
 #include <algorithm>
-#include <optional>
+#include <array>
 #include <cmath>
+#include <optional>
 
 #include "contact/detail/features.h"
 #include "grasp/contact/interference.h"
@@ -103,10 +105,8 @@ std::optional<Vec3> crossing_point(const Tri& a, const Tri& b, double eps) {
   return q;
 }
 
-// Ray parity: is p inside the closed mesh? The direction is fixed and irrational-looking so that
-// rays through vertices and edges of axis-aligned models are unlikely.
-bool inside(const detail::PartFeatures& f, const Vec3& p) {
-  const Vec3 dir = Vec3(0.5773, 0.6151, 0.5372).normalized();
+// Ray parity: does the ray from p along the unit `dir` cross the mesh an odd number of times?
+bool odd_crossings(const detail::PartFeatures& f, const Vec3& p, const Vec3& dir) {
   const TriangleMesh& m = f.part->mesh;
   int hits = 0;
   f.triangles.query_ray(p, dir, [&](int t) {
@@ -123,6 +123,23 @@ bool inside(const detail::PartFeatures& f, const Vec3& p) {
     if (e2.dot(q) / det > 0.0) ++hits;
   });
   return hits % 2 == 1;
+}
+
+// Is p inside the part? The directions are fixed and irrational-looking so that rays through
+// vertices and edges of axis-aligned models are unlikely, and spread over the sphere. A closed
+// mesh needs one ray. An open one (the loader skipped a B-rep face it could not mesh) lets a ray
+// out through the hole without crossing, which flips its parity: a point beside the part would
+// count as inside and invent an interference. So for an open mesh p is inside only when all
+// five rays say so; a hole then hides interference (the loader's open-mesh warning says it may
+// be missed) rather than inventing it.
+bool inside(const detail::PartFeatures& f, const Vec3& p) {
+  static const std::array<Vec3, 5> directions = {
+      Vec3(0.5773, 0.6151, 0.5372).normalized(), Vec3(-0.6011, 0.5517, -0.5782).normalized(),
+      Vec3(0.5639, -0.5904, -0.5771).normalized(), Vec3(-0.5823, -0.5698, 0.5798).normalized(),
+      Vec3(0.0917, -0.0619, -0.9938).normalized()};
+  if (f.topology.border_edges() == 0) return odd_crossings(f, p, directions[0]);
+  return std::all_of(directions.begin(), directions.end(),
+                     [&](const Vec3& dir) { return odd_crossings(f, p, dir); });
 }
 
 double distance_to_triangle(const TriangleMesh& m, int i, const Vec3& p) {

@@ -1,8 +1,13 @@
 // Interference: overlaps by more than the tolerance are reported by pair, touching never.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <vector>
+
 #include "contact/contact_test_util.h"
 #include "grasp/contact/interference.h"
+#include "grasp/geom/mesh.h"
 
 namespace grasp::test {
 namespace {
@@ -91,6 +96,29 @@ TEST_P(InterferenceTest, ShaftInHoleOfEqualRadiusIsNotInterference) {
   // A shaft 10% too thick interferes.
   shaft.r_out = 1.1;
   EXPECT_EQ(check({make_tube("shaft", shaft, GetParam()), make_tube("collar", collar, GetParam())}).size(), 1u);
+}
+
+// An open mesh (the loader skips a B-rep face OpenCASCADE cannot mesh, leaving a hole): a
+// roller of radius 5 and height 20 that kept only its two end caps. The box beside it lies
+// inside the roller's bounding box but outside the roller (its nearest corner is 4.2·√2 ≈ 5.9
+// from the axis), so nothing interferes; one ray from the box's face centroid (-4.2, -4.6, 16)
+// crosses the top cap near the axis and leaves through the missing side, and parity alone
+// counted the point inside the roller.
+TEST(InterferenceOpenMesh, PointOutsideAnOpenPartIsNotInsideIt) {
+  TubeSpec spec;
+  spec.r_out = 5;
+  spec.height = 20;
+  Part roller = make_tube("roller", spec, false);
+  std::vector<std::array<int, 3>> caps;
+  for (std::size_t t = 0; t < roller.mesh.triangles.size(); ++t) {
+    if (std::abs(roller.mesh.normal(static_cast<int>(t)).z()) > 0.5) {
+      caps.push_back(roller.mesh.triangles[t]);
+    }
+  }
+  roller.mesh.triangles = caps;
+  roller.faces.clear();
+  ASSERT_GT(MeshTopology(roller.mesh).border_edges(), 0);
+  EXPECT_TRUE(check({roller, make_box("box", {-5, -5, 14}, {-4.2, -4.2, 18})}).empty());
 }
 
 INSTANTIATE_TEST_SUITE_P(AnalyticAndMesh, InterferenceTest, ::testing::Values(true, false),
