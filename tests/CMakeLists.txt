@@ -13,15 +13,16 @@ add_library(grasp_test_support STATIC
   support/products.cpp
   support/motion_check.cpp
   support/cad_files.cpp
+  support/broken_faces.cpp
 )
 target_include_directories(grasp_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(grasp_test_support PUBLIC grasp::core GTest::gtest)
 target_compile_definitions(grasp_test_support PUBLIC ${GRASP_TEST_DEFS})
 # support/cad_files.cpp writes STEP and BREP files through OpenCASCADE; its header does not
-# expose OpenCASCADE types.
+# expose OpenCASCADE types. support/broken_faces.h does: its users add OpenCASCADE themselves.
 target_include_directories(grasp_test_support SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-target_link_libraries(grasp_test_support PRIVATE TKernel TKMath TKBRep TKPrim TKTopAlgo TKXSBase
-                      TKSTEP TKXCAF TKXDESTEP TKLCAF TKCAF)
+target_link_libraries(grasp_test_support PRIVATE TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep
+                      TKPrim TKTopAlgo TKMesh TKXSBase TKSTEP TKXCAF TKXDESTEP TKLCAF TKCAF)
 
 function(grasp_test name)
   add_executable(${name} ${ARGN})
@@ -45,7 +46,12 @@ grasp_test(grasp_io_tests
   io/occt_bodies_test.cpp
   io/grasp_json_test.cpp
   io/step_export_test.cpp
+  io/occt_mesh_recovery_test.cpp
 )
+# occt_mesh_recovery_test.cpp builds broken B-rep solids in memory, reads STEP and meshes them
+# itself.
+target_include_directories(grasp_io_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(grasp_io_tests PRIVATE TKernel TKMath TKG3d TKBRep TKPrim TKXSBase TKSTEP)
 grasp_test(grasp_contact_tests
   contact/planar_test.cpp
   contact/curved_test.cpp

@@ -18,6 +18,7 @@
 #include <Message_Messenger.hxx>
 #include <Poly_PolygonOnTriangulation.hxx>
 #include <Poly_Triangulation.hxx>
+#include <ShapeFix_Face.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
@@ -27,8 +28,12 @@
 #include <TopoDS_Solid.hxx>
 #include <TopoDS_Wire.hxx>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <optional>
+#include <string>
 
 #include "grasp/geom/mesh.h"
 #include "grasp/model/error.h"
@@ -61,18 +66,27 @@ AngularRange angular_range(double u0, double u1, const gp_Ax3& frame, const Vec3
 }
 
 // Points of an edge in the direction it is traversed in its wire. The edge's polygon on the
-// face triangulation is preferred so that loop vertices coincide with mesh vertices.
+// face triangulation is preferred so that loop vertices coincide with mesh vertices; a face
+// without triangulation (`tri` null: one the loader meshes from its boundary) takes the edge's
+// polygon on a neighbouring face's triangulation, so that its vertices coincide with the
+// neighbour's; an edge on no triangulation is sampled.
 std::vector<Vec3> edge_points(const TopoDS_Edge& edge, const Handle(Poly_Triangulation) & tri,
                               const TopLoc_Location& tri_loc, double deflection,
                               double angular) {
   std::vector<Vec3> pts;
-  const Handle(Poly_PolygonOnTriangulation)& poly =
-      BRep_Tool::PolygonOnTriangulation(edge, tri, tri_loc);
-  if (!poly.IsNull()) {
-    const gp_Trsf tr = tri_loc.Transformation();
+  Handle(Poly_PolygonOnTriangulation) poly;
+  Handle(Poly_Triangulation) on = tri;
+  TopLoc_Location on_loc = tri_loc;
+  if (!tri.IsNull()) {
+    poly = BRep_Tool::PolygonOnTriangulation(edge, tri, tri_loc);
+  } else {
+    BRep_Tool::PolygonOnTriangulation(edge, poly, on, on_loc);
+  }
+  if (!poly.IsNull() && !on.IsNull()) {
+    const gp_Trsf tr = on_loc.Transformation();
     const TColStd_Array1OfInteger& nodes = poly->Nodes();
     for (int i = nodes.Lower(); i <= nodes.Upper(); ++i) {
-      pts.push_back(to_vec(tri->Node(nodes(i)).Transformed(tr)));
+      pts.push_back(to_vec(on->Node(nodes(i)).Transformed(tr)));
     }
   } else {
     const BRepAdaptor_Curve curve(edge);
@@ -204,6 +218,236 @@ Surface classify(const TopoDS_Face& face, const Handle(Poly_Triangulation) & tri
   }
 }
 
+// ---- faces that BRepMesh leaves without triangles ----
+//
+// Translators write faces BRepMesh_IncrementalMesh cannot mesh: pcurves lost, a surface that does
+// not carry its edges, a wire out of order. One such face used to refuse the whole file; now it is
+// retried, each fallback only when the one before failed: the face meshed again alone, coarser
+// and finer and with a relative deflection; the face healed by ShapeFix_Face (missing pcurves
+// added, wires ordered and oriented, a missing seam added) and meshed; the face triangulated
+// flat from its boundary. What still fails is skipped, leaving a hole in the part's mesh.
+
+// "a plane", "a B-spline surface", ... for the messages.
+std::string surface_kind(const TopoDS_Face& face) {
+  try {
+    switch (BRepAdaptor_Surface(face, false).GetType()) {
+      case GeomAbs_Plane: return "a plane";
+      case GeomAbs_Cylinder: return "a cylinder";
+      case GeomAbs_Cone: return "a cone";
+      case GeomAbs_Sphere: return "a sphere";
+      case GeomAbs_Torus: return "a torus";
+      case GeomAbs_BezierSurface: return "a Bezier surface";
+      case GeomAbs_BSplineSurface: return "a B-spline surface";
+      case GeomAbs_SurfaceOfRevolution: return "a surface of revolution";
+      case GeomAbs_SurfaceOfExtrusion: return "a surface of extrusion";
+      case GeomAbs_OffsetSurface: return "an offset surface";
+      default: return "a surface";
+    }
+  } catch (const Standard_Failure&) {
+    return "a surface";
+  }
+}
+
+bool has_triangles(const TopoDS_Face& face) {
+  TopLoc_Location loc;
+  const Handle(Poly_Triangulation)& tri = BRep_Tool::Triangulation(face, loc);
+  return !tri.IsNull() && tri->NbTriangles() > 0;
+}
+
+// BRepMesh on the face alone; false when it leaves the face without triangles or throws.
+bool mesh_face(const TopoDS_Face& face, double deflection, bool relative, double angular) {
+  try {
+    const BRepMesh_IncrementalMesh mesher(face, deflection, relative, angular, false);
+    return has_triangles(face);
+  } catch (const Standard_Failure&) {
+    return false;
+  }
+}
+
+// Triangles (indices into `loop`) that cover a simple polygon counter-clockwise, by ear clipping;
+// nullopt when the polygon crosses itself or has no area. O(n²) for the simplicity check and
+// O(n²) for the clipping (boundaries are a few hundred points).
+std::optional<std::vector<std::array<int, 3>>> ear_clip(const std::vector<Vec2>& loop) {
+  const std::size_t n = loop.size();
+  if (n < 3 || !(signed_area(loop) > 0.0)) return std::nullopt;
+  const auto orient = [](const Vec2& a, const Vec2& b, const Vec2& c) {
+    return cross2(b - a, c - a);
+  };
+  // Simple: no two edges that do not share a corner touch or cross.
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 &a = loop[i], &b = loop[(i + 1) % n];
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // the closing edge shares loop[0]
+      const Vec2 &c = loop[j], &d = loop[(j + 1) % n];
+      const double o1 = orient(a, b, c), o2 = orient(a, b, d);
+      const double o3 = orient(c, d, a), o4 = orient(c, d, b);
+      if (((o1 > 0.0) != (o2 > 0.0) || o1 == 0.0 || o2 == 0.0) &&
+          ((o3 > 0.0) != (o4 > 0.0) || o3 == 0.0 || o4 == 0.0)) {
+        // Collinear edges only touch when their boxes overlap.
+        const bool boxes = std::max(std::min(a.x(), b.x()), std::min(c.x(), d.x())) <=
+                               std::min(std::max(a.x(), b.x()), std::max(c.x(), d.x())) &&
+                           std::max(std::min(a.y(), b.y()), std::min(c.y(), d.y())) <=
+                               std::min(std::max(a.y(), b.y()), std::max(c.y(), d.y()));
+        if (boxes) return std::nullopt;
+      }
+    }
+  }
+  std::vector<int> rest(n);
+  for (std::size_t i = 0; i < n; ++i) rest[i] = static_cast<int>(i);
+  std::vector<std::array<int, 3>> out;
+  while (rest.size() > 3) {
+    const std::size_t m = rest.size();
+    bool clipped = false;
+    for (std::size_t i = 0; i < m && !clipped; ++i) {
+      const int ia = rest[(i + m - 1) % m], ib = rest[i], ic = rest[(i + 1) % m];
+      const Vec2 &a = loop[ia], &b = loop[ib], &c = loop[ic];
+      if (orient(a, b, c) <= 0.0) continue;  // reflex or flat corner: no ear
+      bool empty = true;
+      for (std::size_t j = 0; j < m && empty; ++j) {
+        const int k = rest[j];
+        if (k == ia || k == ib || k == ic) continue;
+        const Vec2& p = loop[k];
+        empty = !(orient(a, b, p) >= 0.0 && orient(b, c, p) >= 0.0 && orient(c, a, p) >= 0.0);
+      }
+      if (!empty) continue;
+      out.push_back({ia, ib, ic});
+      rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
+      clipped = true;
+    }
+    if (!clipped) return std::nullopt;
+  }
+  out.push_back({rest[0], rest[1], rest[2]});
+  return out;
+}
+
+// A face meshed flat from its boundary: world points and triangles counter-clockwise seen from
+// outside, and how far the boundary lies from the plane it was triangulated in.
+struct BoundaryMesh {
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 3>> triangles;
+  double flatness = 0.0;
+  PlanarSurface plane;  // the plane triangulated in, with the boundary as its one loop
+};
+
+// The face's one wire, its edges where the neighbouring faces' triangulations have them (so the
+// weld closes the mesh), projected onto the plane through their centroid with the Newell normal
+// of the loop (for a planar boundary, its plane; for a curved one, a best fit that keeps the
+// loop's orientation) and ear-clipped there. The wire runs counter-clockwise about the face's
+// outward normal (OpenCASCADE orients a face's edges so), so the Newell normal points outwards.
+// The triangles are chords of the boundary: a face that bulges inside it is flattened, by at
+// least `flatness` and at most the face's bulge. nullopt for a face with holes, or a boundary
+// that bounds no region of its plane (a cylinder's side: two circles and a seam).
+std::optional<BoundaryMesh> boundary_mesh(const TopoDS_Face& face, double deflection,
+                                          double angular, double eps) {
+  int wires = 0;
+  for (TopExp_Explorer ex(face, TopAbs_WIRE); ex.More(); ex.Next()) ++wires;
+  if (wires != 1) return std::nullopt;
+  const TopoDS_Wire wire = TopoDS::Wire(TopExp_Explorer(face, TopAbs_WIRE).Current());
+  BoundaryMesh m;
+  try {
+    // The explorer orders the edges by the pcurves where it can; without them it may stop
+    // early (a cylinder's side gave one of its circles), and a loop of some edges is no
+    // boundary, so every edge of the wire must be walked.
+    int edges = 0, walked = 0;
+    for (TopExp_Explorer ex(wire, TopAbs_EDGE); ex.More(); ex.Next()) ++edges;
+    for (BRepTools_WireExplorer ex(wire, face); ex.More(); ex.Next()) {
+      const TopoDS_Edge& edge = ex.Current();
+      ++walked;
+      if (BRep_Tool::Degenerated(edge)) continue;
+      const std::vector<Vec3> pts =
+          edge_points(edge, Handle(Poly_Triangulation)(), TopLoc_Location(), deflection, angular);
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i) {  // the last point starts the next edge
+        if (m.points.empty() || (m.points.back() - pts[i]).norm() > eps) m.points.push_back(pts[i]);
+      }
+    }
+    if (walked != edges) return std::nullopt;
+  } catch (const Standard_Failure&) {
+    return std::nullopt;
+  }
+  while (m.points.size() > 1 && (m.points.front() - m.points.back()).norm() <= eps) {
+    m.points.pop_back();
+  }
+  if (m.points.size() < 3) return std::nullopt;
+  Vec3 normal = Vec3::Zero(), centroid = Vec3::Zero();
+  double perimeter = 0.0;
+  for (std::size_t i = 0; i < m.points.size(); ++i) {
+    const Vec3& next = m.points[(i + 1) % m.points.size()];
+    normal += m.points[i].cross(next);
+    centroid += m.points[i];
+    perimeter += (next - m.points[i]).norm();
+  }
+  centroid /= static_cast<double>(m.points.size());
+  // Twice the enclosed area: a loop that goes out and back (a cylinder's two circles and its
+  // seam) encloses next to nothing for its length.
+  if (!(normal.norm() > 1e-9 * perimeter * perimeter)) return std::nullopt;
+  normal.normalize();
+  const Vec3 u = any_perpendicular(normal);
+  const Vec3 v = normal.cross(u);
+  std::vector<Vec2> loop;
+  for (const Vec3& p : m.points) {
+    loop.emplace_back(u.dot(p - centroid), v.dot(p - centroid));
+    m.flatness = std::max(m.flatness, std::abs(normal.dot(p - centroid)));
+  }
+  std::optional<std::vector<std::array<int, 3>>> triangles = ear_clip(loop);
+  if (!triangles) return std::nullopt;
+  m.triangles = std::move(*triangles);
+  m.plane.origin = centroid;
+  m.plane.normal = normal;
+  m.plane.u = u;
+  m.plane.v = v;
+  m.plane.loops = {std::move(loop)};
+  return m;
+}
+
+// What became of a face BRepMesh left without triangles.
+struct Recovery {
+  enum class How { remeshed, healed, boundary, skipped } how = How::skipped;
+  TopoDS_Face face;              // the face to classify: ShapeFix's result when healed
+  std::string what;              // how, for the warning
+  std::optional<BoundaryMesh> boundary;
+};
+
+Recovery recover_face(const TopoDS_Face& face, double deflection, double angular, double eps) {
+  Recovery r;
+  r.face = face;
+  // Coarser first: it keeps the edges' discretization, which the neighbours share.
+  for (const double factor : {4.0, 0.25}) {
+    if (mesh_face(face, factor * deflection, false, angular)) {
+      r.how = Recovery::How::remeshed;
+      char d[64];
+      std::snprintf(d, sizeof d, "%.3g", factor * deflection);
+      r.what = std::string("meshed again with deflection ") + d;
+      return r;
+    }
+  }
+  if (mesh_face(face, 0.01, true, angular)) {
+    r.how = Recovery::How::remeshed;
+    r.what = "meshed again with a deflection relative to its edges";
+    return r;
+  }
+  try {
+    ShapeFix_Face fix(face);
+    fix.Perform();
+    const TopoDS_Face healed = fix.Face();
+    if (!healed.IsNull() && mesh_face(healed, deflection, false, angular)) {
+      r.how = Recovery::How::healed;
+      r.face = healed;
+      r.what = "healed with ShapeFix and meshed";
+      return r;
+    }
+  } catch (const Standard_Failure&) {
+  }
+  r.boundary = boundary_mesh(face, deflection, angular, eps);
+  if (r.boundary) {
+    r.how = Recovery::How::boundary;
+    char flat[64];
+    std::snprintf(flat, sizeof flat, "%.3g", r.boundary->flatness);
+    r.what = "meshed flat from its boundary (" + std::to_string(r.boundary->points.size()) +
+             " points, within " + flat + " of their plane)";
+  }
+  return r;
+}
+
 }  // namespace
 
 std::optional<Part> solid_to_part(const TopoDS_Shape& solid, const std::string& name,
@@ -251,14 +495,47 @@ std::optional<Part> solid_to_part(const TopoDS_Shape& solid, const std::string& 
   TriangleMesh raw;
   std::vector<int> raw_face;  // face index of each raw triangle
   std::vector<Surface> surfaces;
+  std::string recovered;  // "face 3 of 884 (a B-spline surface) healed ...; face 9 ..."
   int fi = 0;
   for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next(), ++fi) {
-    const TopoDS_Face& face = TopoDS::Face(ex.Current());
+    TopoDS_Face face = TopoDS::Face(ex.Current());
     TopLoc_Location loc;
-    const Handle(Poly_Triangulation)& tri = BRep_Tool::Triangulation(face, loc);
+    Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(face, loc);
     if (tri.IsNull() || tri->NbTriangles() == 0) {
-      throw Error(source, who + ": meshing failed on face " + std::to_string(fi + 1) + " of " +
-                              std::to_string(face_count));
+      const std::string which = "face " + std::to_string(fi + 1) + " of " +
+                                std::to_string(face_count) + " (" + surface_kind(face) + ")";
+      const Recovery r = recover_face(face, deflection, options.angular_deflection, eps);
+      if (r.how == Recovery::How::skipped) {
+        warnings.push_back(source + ": " + who + ": " + which +
+                           " could not be meshed; skipped — the part's mesh has a hole there");
+        surfaces.push_back(FreeformSurface{});  // no triangles: dropped below
+        continue;
+      }
+      recovered += (recovered.empty() ? "" : "; ") + which + " " + r.what;
+      if (r.how == Recovery::How::boundary) {
+        // Already in world coordinates and counter-clockwise seen from outside.
+        const int base = static_cast<int>(raw.vertices.size());
+        raw.vertices.insert(raw.vertices.end(), r.boundary->points.begin(),
+                            r.boundary->points.end());
+        for (const std::array<int, 3>& t : r.boundary->triangles) {
+          raw.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+          raw_face.push_back(fi);
+        }
+        // The face's own surface where OpenCASCADE can still say what it is; else, for a flat
+        // boundary, the plane it was triangulated in (so planar contacts are found on it).
+        Surface s = FreeformSurface{};
+        try {
+          s = classify(face, tri, loc, deflection, options.angular_deflection, eps);
+        } catch (const Standard_Failure&) {
+        }
+        if (std::holds_alternative<FreeformSurface>(s) && r.boundary->flatness <= eps) {
+          s = r.boundary->plane;
+        }
+        surfaces.push_back(std::move(s));
+        continue;
+      }
+      face = r.face;
+      tri = BRep_Tool::Triangulation(face, loc);
     }
     const gp_Trsf tr = loc.Transformation();
     // Triangles are stored counter-clockwise about the surface's natural normal; a reversed face
@@ -274,6 +551,10 @@ std::optional<Part> solid_to_part(const TopoDS_Shape& solid, const std::string& 
       raw_face.push_back(fi);
     }
     surfaces.push_back(classify(face, tri, loc, deflection, options.angular_deflection, eps));
+  }
+  if (!recovered.empty()) {
+    warnings.push_back(source + ": " + who + ": BRepMesh left faces without triangles; " +
+                       recovered);
   }
 
   part.mesh = weld(raw, eps);

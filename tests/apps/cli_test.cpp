@@ -787,6 +787,36 @@ TEST(CliPlan, RefusesInterferingPartsByName) {
   EXPECT_NE(allowed.err.find("'left' and 'right'"), std::string::npos) << allowed.err;
 }
 
+// A face OpenCASCADE's mesher cannot mesh (support/broken_faces.h) no longer refuses the file:
+// box [0,10]^3 has its side y = 0 on a surface collapsed to a point; it is meshed from its
+// boundary, with a warning naming the file, the part and the face, and the box [0,10]x[-10,0]x
+// [0,10] standing against that side is in planar contact with it. The boxes are loose solids
+// sharing a face, so --parts bodies keeps them apart.
+TEST(CliWarnings, FaceTheMesherCannotMeshIsRecoveredWithAWarning) {
+  const TempDir dir("grasp_cli_test");
+  const fs::path file = dir.path() / "broken.brep";
+  grasp::test::write_brep_boxes_with_broken_face(
+      file, {{"", {0, 0, 0}, {10, 10, 10}}, {"", {0, -10, 0}, {10, 0, 10}}}, 0, 3);
+  const RunResult r = run_cli({"contacts", file.string(), "--parts", "bodies", "--json", "-"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<std::string> err = lines(r.err);
+  const std::string warning =
+      "grasp: warning: " + file.string() + ": part 'broken': BRepMesh left faces without "
+      "triangles; face 3 of 6 (a B-spline surface) meshed flat from its boundary";
+  ASSERT_TRUE(std::any_of(err.begin(), err.end(),
+                          [&](const std::string& l) { return l.rfind(warning, 0) == 0; }))
+      << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["links"].size(), 1U) << r.out;
+  EXPECT_EQ(j["links"][0]["parts"], nlohmann::json::array({0, 1}));
+  EXPECT_EQ(j["links"][0]["contacts"][0]["type"], "planar");
+  EXPECT_NEAR(j["links"][0]["contacts"][0]["area"].get<double>(), 100.0, 1e-6);
+
+  const RunResult planned = run_cli({"plan", file.string(), "--parts", "bodies", "--quiet"});
+  EXPECT_EQ(planned.status, 0) << planned.err;
+  EXPECT_NE(planned.out.find("Assembly sequence"), std::string::npos) << planned.out;
+}
+
 // A thread declared where no cylindrical contact is: warned by number and point, then ignored.
 TEST(CliPlan, MisplacedThreadIsWarned) {
   const TempDir dir("grasp_cli_test");

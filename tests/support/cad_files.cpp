@@ -12,7 +12,13 @@
 #include <XCAFApp_Application.hxx>
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
+#include <fstream>
+#include <iterator>
+#include <regex>
 #include <stdexcept>
+#include <string>
+
+#include "support/broken_faces.h"
 
 namespace grasp::test {
 namespace {
@@ -78,11 +84,54 @@ void write_step_components(const std::filesystem::path& path, const std::string&
   if (!ok) throw std::runtime_error("cannot write " + path.string());
 }
 
+void write_step_components_with_broken_face(const std::filesystem::path& path,
+                                            const std::string& assembly,
+                                            const std::vector<BoxComponent>& components) {
+  write_step_components(path, assembly, components);
+  std::string text;
+  {
+    std::ifstream in(path, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  std::smatch m;
+  if (!std::regex_search(text, m, std::regex(R"((#\d+) = PLANE\('[^']*',#\d+\);)"))) {
+    throw std::runtime_error("no PLANE in " + path.string());
+  }
+  // A bilinear patch over [-1000, 1000]² with its four poles at one point; #999999 is far above
+  // the writer's entity numbers.
+  const std::string collapsed =
+      m[1].str() +
+      " = B_SPLINE_SURFACE_WITH_KNOTS('',1,1,((#999999,#999999),(#999999,#999999)),"
+      ".UNSPECIFIED.,.F.,.F.,.F.,(2,2),(2,2),(-1000.,1000.),(-1000.,1000.),.UNSPECIFIED.);\n"
+      "#999999 = CARTESIAN_POINT('',(1000.,1000.,1000.));";
+  text.replace(static_cast<std::size_t>(m.position(0)), static_cast<std::size_t>(m.length(0)),
+               collapsed);
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
 void write_brep_boxes(const std::filesystem::path& path, const std::vector<BoxBody>& boxes) {
   BRep_Builder builder;
   TopoDS_Compound compound;
   builder.MakeCompound(compound);
   for (const BoxBody& b : boxes) builder.Add(compound, make_box(b));
+  if (!BRepTools::Write(compound, path.string().c_str())) {
+    throw std::runtime_error("cannot write " + path.string());
+  }
+}
+
+void write_brep_boxes_with_broken_face(const std::filesystem::path& path,
+                                       const std::vector<BoxBody>& boxes, std::size_t box,
+                                       int face) {
+  BRep_Builder builder;
+  TopoDS_Compound compound;
+  builder.MakeCompound(compound);
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const TopoDS_Shape solid = make_box(boxes[i]);
+    if (i == box) break_face(solid, face, Breakage::collapsed_surface);
+    builder.Add(compound, solid);
+  }
   if (!BRepTools::Write(compound, path.string().c_str())) {
     throw std::runtime_error("cannot write " + path.string());
   }

@@ -6,6 +6,7 @@
 //       {{"spring", "", {{"coil", {0, 0, 0}, {10, 10, 40}}, {"leg", {9.75, 4, 0}, {20, 6, 2}}}}});
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -36,5 +37,21 @@ void write_step_components(const std::filesystem::path& path, const std::string&
 
 // An OpenCASCADE BREP file of one compound holding the boxes as loose solids (no names).
 void write_brep_boxes(const std::filesystem::path& path, const std::vector<BoxBody>& boxes);
+
+// As write_step_components, with the surface of the first planar face in the file (the first
+// PLANE entity) replaced by a B-spline surface whose poles all coincide, far from the face: the
+// STEP reader's healing cannot project the face's edges onto it, so OpenCASCADE's mesher leaves
+// that face without triangles. Which box face it is depends on the writer's order.
+void write_step_components_with_broken_face(const std::filesystem::path& path,
+                                            const std::string& assembly,
+                                            const std::vector<BoxComponent>& components);
+
+// As write_brep_boxes, with face `face` of box `box` (0-based) broken so that OpenCASCADE's
+// mesher leaves it without triangles: its surface collapsed to a point and its pcurves removed
+// (support/broken_faces.h). Faces are numbered from 1 in BRepPrimAPI_MakeBox's order: x = lo,
+// x = hi, y = lo, y = hi, z = lo, z = hi.
+void write_brep_boxes_with_broken_face(const std::filesystem::path& path,
+                                       const std::vector<BoxBody>& boxes, std::size_t box,
+                                       int face);
 
 }  // namespace grasp::test

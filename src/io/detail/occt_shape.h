@@ -23,8 +23,11 @@ namespace grasp::detail {
 // Converts one solid (already in world placement, its Location included) into a part named
 // `name`: mesh welded along shared edges, faces classified as plane / cylinder / cone / sphere /
 // freeform, mesh_deflection set, from_cad = true. A solid with no faces yields no part and a
-// warning naming the part. Throws grasp::Error (naming `source` and the part) when meshing
-// fails.
+// warning naming the part. A face BRepMesh leaves without triangles is meshed again, healed
+// with ShapeFix, or triangulated flat from its boundary (one warning for the part naming every
+// such face and how), else skipped with a warning naming it: the mesh then has a hole (docs/
+// cli.md, "Faces the mesher cannot mesh"). Throws grasp::Error (naming `source` and the part)
+// when BRepMesh fails on the whole solid, or no face could be meshed.
 [[nodiscard]] std::optional<Part> solid_to_part(const TopoDS_Shape& solid, const std::string& name,
                                                 const std::string& source,
                                                 const LoadOptions& options,
