@@ -7,7 +7,8 @@
 //                   [--json OUT|-] [--dot OUT] [--allow-interference] [--threads N] [--quiet]
 //
 // Exit status: 0 success; 2 bad input or usage, with one line "grasp: error: ..." on standard
-// error; 1 an internal error (a bug: it must not happen). Only this file decides exit statuses
+// error; 3 a model refused as invalid because parts interpenetrate (the same one line); 1 an
+// internal error (a bug: it must not happen). Only this file decides exit statuses
 // and prints errors; the commands (commands.h) return results or throw.
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -28,6 +29,7 @@ namespace {
 
 constexpr int kExitInternal = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitInterference = 3;
 
 int fail(int status, const std::string& kind, const std::string& message) {
   std::cout.flush();
@@ -106,7 +108,8 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const grasp::Error& e) {
-    return fail(kExitBadInput, "error", e.what());
+    const bool refused = e.kind() == grasp::ErrorKind::interference;
+    return fail(refused ? kExitInterference : kExitBadInput, "error", e.what());
   } catch (const std::bad_alloc&) {
     return fail(kExitInternal, "internal error", "out of memory");
   } catch (const std::exception& e) {

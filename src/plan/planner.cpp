@@ -172,9 +172,9 @@ AssemblyAnalysis analyse_assembly(const Assembly& assembly, const AnalysisOption
             "' interpenetrate by about " + short_number(i.depth);
   }
   if (!options.allow_interference) {
-    throw Error(assembly.source, list + " (more than the tolerance " +
-                                     short_number(an.graph.tolerance) +
-                                     "); fix the model, or plan anyway with --allow-interference");
+    throw Error(ErrorKind::interference, assembly.source,
+                list + " (more than the tolerance " + short_number(an.graph.tolerance) +
+                    "); fix the model, or plan anyway with --allow-interference");
   }
   an.warnings.push_back(list + "; planning anyway (--allow-interference)");
   return an;

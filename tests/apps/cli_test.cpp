@@ -138,16 +138,21 @@ std::string garbage(std::size_t size) {
   return s;
 }
 
-// Exit status 2 and exactly one line "grasp: error: ..." on standard error that contains the
-// given fragments; nothing on standard output.
-void expect_bad_input(const RunResult& r, const std::vector<std::string>& fragments) {
-  EXPECT_EQ(r.status, 2) << "stderr: " << r.err;
+// Exit status `status` and exactly one line "grasp: error: ..." on standard error that contains
+// the given fragments; nothing on standard output.
+void expect_error(const RunResult& r, int status, const std::vector<std::string>& fragments) {
+  EXPECT_EQ(r.status, status) << "stderr: " << r.err;
   const std::vector<std::string> err = lines(r.err);
   ASSERT_EQ(err.size(), 1U) << "stderr: " << r.err;
   EXPECT_EQ(err[0].rfind("grasp: error: ", 0), 0U) << err[0];
   EXPECT_EQ(r.err.back(), '\n');
   for (const std::string& f : fragments) EXPECT_NE(err[0].find(f), std::string::npos) << err[0];
   EXPECT_TRUE(r.out.empty()) << "stdout: " << r.out;
+}
+
+// Bad input: exit status 2 and the one line.
+void expect_bad_input(const RunResult& r, const std::vector<std::string>& fragments) {
+  expect_error(r, 2, fragments);
 }
 
 void expect_matches(const std::string& text, const std::string& pattern) {
@@ -779,8 +784,10 @@ TEST(CliPlan, RefusesInterferingPartsByName) {
   std::ofstream(dir.path() / "pair" / "left.obj") << "o left\n" << cube;
   std::ofstream(dir.path() / "pair" / "right.obj") << "o right\n" << shifted;
   const std::string pair = (dir.path() / "pair").string();
-  expect_bad_input(run_cli({"plan", pair, "--quiet"}),
-                   {"'left'", "'right'", "interpenetrate", "--allow-interference"});
+  // Refused as invalid, not unreadable: exit status 3, the one line naming the pair.
+  expect_error(run_cli({"plan", pair, "--quiet"}), 3,
+               {"grasp: error: " + pair + ": 'left' and 'right' interpenetrate by about 0.5",
+                "--allow-interference"});
   const RunResult allowed = run_cli({"plan", pair, "--allow-interference"});
   EXPECT_EQ(allowed.status, 0) << allowed.err;
   EXPECT_NE(allowed.err.find("grasp: warning: "), std::string::npos) << allowed.err;

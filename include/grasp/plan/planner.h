@@ -51,7 +51,7 @@ struct AssemblyAnalysis {
 
 // COMPLETE-ASSEMBLY, then the interference check. Interpenetrating parts make every blocking
 // relation built on them suspect, so unless `allow_interference` they are refused: grasp::Error
-// naming the file, each pair and its depth.
+// of kind ErrorKind::interference naming the file, each pair and its depth.
 [[nodiscard]] AssemblyAnalysis analyse_assembly(const Assembly& assembly,
                                                 const AnalysisOptions& options);
 
