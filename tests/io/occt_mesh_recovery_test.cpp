@@ -26,10 +26,12 @@
 
 #include "grasp/geom/mesh.h"
 #include "grasp/io/load.h"
+#include "grasp/plan/planner.h"
 #include "io/detail/occt_shape.h"
 #include "support/broken_faces.h"
 #include "support/cad_files.h"
 #include "support/files.h"
+#include "support/solids.h"
 
 namespace grasp {
 namespace {
@@ -143,16 +145,22 @@ TEST(OcctMeshRecovery, OneWarningPerPartNamesEveryRecoveredFace) {
 // A cylinder whose side lies on a collapsed surface: its boundary (two circles and the seam)
 // bounds no flat region, so the face is skipped; the part still loads with its two caps, and
 // the open mesh is warned of.
-TEST(OcctMeshRecovery, FaceThatCannotBeRecoveredIsSkippedWithAWarning) {
-  const TopoDS_Shape solid = BRepPrimAPI_MakeCylinder(5, 20).Shape();
-  int side = 0, index = 1;
-  for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next(), ++index) {
+// The index of the cylinder's side among its faces (0 when there is none).
+int side_of(const TopoDS_Shape& cylinder) {
+  int index = 1;
+  for (TopExp_Explorer ex(cylinder, TopAbs_FACE); ex.More(); ex.Next(), ++index) {
     TopLoc_Location loc;
     if (BRep_Tool::Surface(TopoDS::Face(ex.Current()), loc)->IsKind(
             STANDARD_TYPE(Geom_CylindricalSurface))) {
-      side = index;
+      return index;
     }
   }
+  return 0;
+}
+
+TEST(OcctMeshRecovery, FaceThatCannotBeRecoveredIsSkippedWithAWarning) {
+  const TopoDS_Shape solid = BRepPrimAPI_MakeCylinder(5, 20).Shape();
+  const int side = side_of(solid);
   ASSERT_GT(side, 0);
   test::break_face(solid, side, Breakage::collapsed_surface);
   ASSERT_EQ(test::faces_brepmesh_cannot_mesh(solid, 1e-3 * std::sqrt(500.0)),
@@ -176,6 +184,31 @@ TEST(OcctMeshRecovery, FaceThatCannotBeRecoveredIsSkippedWithAWarning) {
   const double cap = std::numbers::pi * 25.0;
   EXPECT_NEAR(area_in_plane(p, 2, 0.0), cap, 0.01 * cap);
   EXPECT_NEAR(area_in_plane(p, 2, 20.0), cap, 0.01 * cap);
+}
+
+// Planning goes on with a part that has a hole: the roller whose side was skipped stands on a
+// plate [-10,10]^2 x [-2,0]. Contacts, the interference check and the sweeps take its open mesh:
+// the bottom cap rests on the plate (one planar link), nothing interferes, and the plan lifts
+// the roller off.
+TEST(OcctMeshRecovery, PlanningGoesOnWithAPartWhoseFaceWasSkipped) {
+  const TopoDS_Shape solid = BRepPrimAPI_MakeCylinder(5, 20).Shape();
+  const int side = side_of(solid);
+  ASSERT_GT(side, 0);
+  test::break_face(solid, side, Breakage::collapsed_surface);
+  ASSERT_EQ(test::faces_brepmesh_cannot_mesh(solid, 1e-3 * std::sqrt(500.0)),
+            std::vector<int>{side});
+  std::vector<std::string> warnings;
+  const Assembly a =
+      test::make_assembly({test::make_box("plate", {-10, -10, -2}, {10, 10, 0}),
+                           load(solid, "roller", warnings)});
+  ASSERT_FALSE(MeshTopology(a.parts[1].mesh).closed());
+
+  const AssemblyAnalysis an = analyse_assembly(a, {});
+  EXPECT_TRUE(an.interferences.empty());
+  ASSERT_EQ(an.graph.links.size(), 1U);
+  const PlanResult r = plan(a, an.graph, PlanRequest{});
+  ASSERT_EQ(r.sequence.size(), 1U) << r.reason;
+  EXPECT_EQ(r.sequence[0].moving.members(), std::vector<int>{1});  // the roller moves
 }
 
 // The same through a file: a BREP file whose box has a face BRepMesh cannot mesh loads, with the
