@@ -19,8 +19,10 @@
 #include "grasp/plan/path_planner.h"
 #include "grasp/plan/planner.h"
 #include "grasp/plan/separable.h"
+#include "grasp/model/error.h"
 #include "support/products.h"
 #include "support/shapes.h"
+#include "support/solids.h"
 #include "support/voxels.h"
 
 namespace grasp {
@@ -492,6 +494,27 @@ TEST(SeparableStages, ConstrainedAnswersAreRemembered) {
 }
 
 }  // namespace stages
+
+// analyse_assembly refuses interpenetrating parts with an Error of its own kind, so that the
+// CLI can tell a refused model (exit 3) from bad input (exit 2): the unit cubes [0,1]^3 and
+// [0.5,1.5]x[0,1]^2 overlap by half their width.
+TEST(AnalyseAssembly, RefusesInterferenceWithItsOwnErrorKind) {
+  const Assembly a = test::make_assembly({test::make_box("left", {0, 0, 0}, {1, 1, 1}),
+                                          test::make_box("right", {0.5, 0, 0}, {1.5, 1, 1})});
+  try {
+    (void)analyse_assembly(a, {});
+    FAIL() << "interference not refused";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::interference);
+    EXPECT_NE(std::string(e.what()).find("'left' and 'right' interpenetrate"), std::string::npos)
+        << e.what();
+  }
+  AnalysisOptions allow;
+  allow.allow_interference = true;
+  const AssemblyAnalysis an = analyse_assembly(a, allow);
+  EXPECT_EQ(an.interferences.size(), 1U);
+  EXPECT_EQ(Error("file", "bad").kind(), ErrorKind::bad_input);
+}
 
 }  // namespace
 }  // namespace grasp
