@@ -138,16 +138,21 @@ std::string garbage(std::size_t size) {
   return s;
 }
 
-// Exit status 2 and exactly one line "grasp: error: ..." on standard error that contains the
-// given fragments; nothing on standard output.
-void expect_bad_input(const RunResult& r, const std::vector<std::string>& fragments) {
-  EXPECT_EQ(r.status, 2) << "stderr: " << r.err;
+// Exit status `status` and exactly one line "grasp: error: ..." on standard error that contains
+// the given fragments; nothing on standard output.
+void expect_error(const RunResult& r, int status, const std::vector<std::string>& fragments) {
+  EXPECT_EQ(r.status, status) << "stderr: " << r.err;
   const std::vector<std::string> err = lines(r.err);
   ASSERT_EQ(err.size(), 1U) << "stderr: " << r.err;
   EXPECT_EQ(err[0].rfind("grasp: error: ", 0), 0U) << err[0];
   EXPECT_EQ(r.err.back(), '\n');
   for (const std::string& f : fragments) EXPECT_NE(err[0].find(f), std::string::npos) << err[0];
   EXPECT_TRUE(r.out.empty()) << "stdout: " << r.out;
+}
+
+// Bad input: exit status 2 and the one line.
+void expect_bad_input(const RunResult& r, const std::vector<std::string>& fragments) {
+  expect_error(r, 2, fragments);
 }
 
 void expect_matches(const std::string& text, const std::string& pattern) {
@@ -779,12 +784,44 @@ TEST(CliPlan, RefusesInterferingPartsByName) {
   std::ofstream(dir.path() / "pair" / "left.obj") << "o left\n" << cube;
   std::ofstream(dir.path() / "pair" / "right.obj") << "o right\n" << shifted;
   const std::string pair = (dir.path() / "pair").string();
-  expect_bad_input(run_cli({"plan", pair, "--quiet"}),
-                   {"'left'", "'right'", "interpenetrate", "--allow-interference"});
+  // Refused as invalid, not unreadable: exit status 3, the one line naming the pair.
+  expect_error(run_cli({"plan", pair, "--quiet"}), 3,
+               {"grasp: error: " + pair + ": 'left' and 'right' interpenetrate by about 0.5",
+                "--allow-interference"});
   const RunResult allowed = run_cli({"plan", pair, "--allow-interference"});
   EXPECT_EQ(allowed.status, 0) << allowed.err;
   EXPECT_NE(allowed.err.find("grasp: warning: "), std::string::npos) << allowed.err;
   EXPECT_NE(allowed.err.find("'left' and 'right'"), std::string::npos) << allowed.err;
+}
+
+// A face OpenCASCADE's mesher cannot mesh (support/broken_faces.h) no longer refuses the file:
+// box [0,10]^3 has its side y = 0 on a surface collapsed to a point; it is meshed from its
+// boundary, with a warning naming the file, the part and the face, and the box [0,10]x[-10,0]x
+// [0,10] standing against that side is in planar contact with it. The boxes are loose solids
+// sharing a face, so --parts bodies keeps them apart.
+TEST(CliWarnings, FaceTheMesherCannotMeshIsRecoveredWithAWarning) {
+  const TempDir dir("grasp_cli_test");
+  const fs::path file = dir.path() / "broken.brep";
+  grasp::test::write_brep_boxes_with_broken_face(
+      file, {{"", {0, 0, 0}, {10, 10, 10}}, {"", {0, -10, 0}, {10, 0, 10}}}, 0, 3);
+  const RunResult r = run_cli({"contacts", file.string(), "--parts", "bodies", "--json", "-"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<std::string> err = lines(r.err);
+  const std::string warning =
+      "grasp: warning: " + file.string() + ": part 'broken': BRepMesh left faces without "
+      "triangles; face 3 of 6 (a B-spline surface) meshed flat from its boundary";
+  ASSERT_TRUE(std::any_of(err.begin(), err.end(),
+                          [&](const std::string& l) { return l.rfind(warning, 0) == 0; }))
+      << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["links"].size(), 1U) << r.out;
+  EXPECT_EQ(j["links"][0]["parts"], nlohmann::json::array({0, 1}));
+  EXPECT_EQ(j["links"][0]["contacts"][0]["type"], "planar");
+  EXPECT_NEAR(j["links"][0]["contacts"][0]["area"].get<double>(), 100.0, 1e-6);
+
+  const RunResult planned = run_cli({"plan", file.string(), "--parts", "bodies", "--quiet"});
+  EXPECT_EQ(planned.status, 0) << planned.err;
+  EXPECT_NE(planned.out.find("Assembly sequence"), std::string::npos) << planned.out;
 }
 
 // A thread declared where no cylindrical contact is: warned by number and point, then ignored.
