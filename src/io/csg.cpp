@@ -163,8 +163,12 @@ TopoDS_Shape primitive(const CsgNode& node, const CsgContext& ctx) {
       require_positive(ctx, node, "minor_radius", node.minor_radius);
       if (node.minor_radius >= node.major_radius)
         fail(ctx, node, "a torus needs minor_radius < major_radius (the tube would cross the axis)");
+      // The tube's seam circle (v = v₀) on its top (z = +minor_radius) rather than OCCT's default
+      // outer equator: a groove cut into a bore keeps its bottom there, and a Boolean across the
+      // seam fails (a seam vertex without a point).
       return BRepPrimAPI_MakeTorus(gp_Ax2(gp::Origin(), gp::DZ()), node.major_radius,
-                                   node.minor_radius)
+                                   node.minor_radius, -1.5 * std::numbers::pi,
+                                   0.5 * std::numbers::pi)
           .Shape();
     case CsgKind::extrusion:
       return extrusion(node, ctx);

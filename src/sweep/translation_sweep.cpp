@@ -9,9 +9,14 @@
 // at the vertices of a' ∩ b'. The motion s ∈ (0, ∞) therefore brings A into B iff a' ∩ b' is a
 // proper 2-D region and max over its vertices of hB − hA is positive. With the tolerance τ the
 // overlap must be wider than τ (area > τ × diameter, as for planar contacts, docs/tolerances.md)
-// and the maximum must exceed τ; so a part sliding along the face it rests on (overlap of zero
-// width), a face swept away from a face it touches (hB − hA ≤ 0) and faceted coaxial cylinders
-// (slivers narrower than the chord height) are not collisions.
+// and the maximum, measured across the steeper face (times max(|nA·d|, |nB·d|): the distance
+// between the faces' planes rather than along d), must exceed τ; so a part sliding along the face
+// it rests on (overlap of zero width), a face swept away from a face it touches (hB − hA ≤ 0),
+// faceted coaxial cylinders (slivers narrower than the chord height) and the facets of two
+// curved surfaces that touch where the motion is tangent to them (a ball leaving a groove whose
+// facets near its equator are nearly parallel to d and cross the ball's by a chord height,
+// which is a large height along d) are not collisions. A solid's collision is still found by
+// its faces that face the motion (|n·d| near 1), whose shadows cover its own.
 // Why face pairs suffice for closed solids: if the moving solid M + s·d and a still solid T share
 // an interior point q, the line q + t·d (taken generic) leaves T through a face B above q and
 // enters M + s·d through a face A below q, so hB − hA > s > 0 over an open set of x. Conversely
@@ -39,6 +44,7 @@ struct Projected {
   double h0 = 0.0;
   double hmin = 0.0, hmax = 0.0;
   bool proper = false;  // not parallel to d (within the tolerance)
+  double slope = 0.0;   // |n·d|: how steeply the triangle faces the motion (1: head-on)
 
   [[nodiscard]] double height(const Vec2& x) const { return h0 + gradient.dot(x - origin); }
 };
@@ -62,6 +68,8 @@ Projected project(const TriangleMesh& mesh, int t, const Vec3& u, const Vec3& w,
   // A projection narrower than the tolerance (area2 / longest is its width) is edge-on.
   if (std::abs(area2) <= tolerance * longest || longest == 0.0) return r;
   r.proper = true;
+  const Vec3 n = (mesh.corner(t, 1) - mesh.corner(t, 0)).cross(mesh.corner(t, 2) - mesh.corner(t, 0));
+  r.slope = n.norm() > 0.0 ? std::abs(n.dot(d)) / n.norm() : 0.0;
   // Solve [e1 e2]ᵀ g = (h1 − h0, h2 − h0) for the gradient of the height field.
   const double dh1 = h[1] - h[0], dh2 = h[2] - h[0];
   r.gradient = Vec2((dh1 * e2.y() - dh2 * e1.y()) / area2, (e1.x() * dh2 - e2.x() * dh1) / area2);
@@ -101,8 +109,13 @@ bool pair_blocks(const Projected& a, const Projected& b, double tolerance) {
   // Width (area / diameter) above τ; max(·, τ) keeps a clipped point (rounding gives it an area
   // of 1e-33 and a diameter of 0) from passing.
   if (0.5 * area2 <= tolerance * std::max(diameter, tolerance)) return false;
-  return std::any_of(poly.begin(), poly.end(),
-                     [&](const Vec2& x) { return b.height(x) - a.height(x) > tolerance; });
+  // Ahead by more than τ measured across the steeper of the two faces: a face pair that grazes
+  // the motion (both nearly parallel to d) and starts within τ of each other across their
+  // planes stays within τ while it slides, however far apart its heights along d are.
+  const double steep = std::max(a.slope, b.slope);
+  return std::any_of(poly.begin(), poly.end(), [&](const Vec2& x) {
+    return (b.height(x) - a.height(x)) * steep > tolerance;
+  });
 }
 
 }  // namespace
