@@ -975,7 +975,7 @@ namespace {
 TEST(CliInterference, PlannedAnywayThroughTheOverlap) {
   const std::string file = std::string(GRASP_TEST_DATA_DIR) + "/cli/tight-peg.grasp.json";
   const RunResult refused = run_cli({"plan", file, "--quiet"});
-  EXPECT_NE(refused.status, 0);
+  EXPECT_EQ(refused.status, 3);  // a refused model, not unreadable input
   EXPECT_NE(refused.err.find("'block' and 'peg' interpenetrate"), std::string::npos) << refused.err;
   const RunResult r = run_cli({"plan", file, "--allow-interference", "--json", "-", "--quiet"});
   ASSERT_EQ(r.status, 0) << r.err;

@@ -98,7 +98,8 @@ TEST_P(ProductStep, StepReadsBackAsTheSameProduct) {
 INSTANTIATE_TEST_SUITE_P(Examples, ProductStep,
                          testing::Values("doorbell", "doorbell-17", "friction-tester",
                                          "model-engine-12", "model-engine-30", "model-engine-42",
-                                         "transmission-11", "transmission-21"),
+                                         "transmission-11", "transmission-21", "bearing",
+                                         "bearing-angular"),
                          [](const testing::TestParamInfo<std::string>& param) {
                            std::string name = param.param;
                            for (char& c : name) c = (c == '-') ? '_' : c;

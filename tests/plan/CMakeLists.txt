@@ -10,5 +10,6 @@ grasp_test(grasp_plan_tests
   fixtures_test.cpp
   clearance_plan_test.cpp
   interference_plan_test.cpp
+  bearing_test.cpp
 )
 target_link_libraries(grasp_plan_tests PRIVATE grasp::plan)

@@ -308,10 +308,17 @@ TEST_P(ProductSequence, EveryOperationSeparates) {
   }
 }
 
+// Products that cannot be taken apart (tests/plan/bearing_test.cpp says why).
+const std::set<std::string>& unplannable_examples() {
+  static const std::set<std::string> files = {"bearing.grasp.json", "bearing.step"};
+  return files;
+}
+
 std::vector<std::string> product_files() {
   std::vector<std::string> products;
   for (const std::string& file : bundled_examples()) {
-    if (thesis_examples().count(file) == 0) products.push_back(file);
+    if (thesis_examples().count(file) == 0 && unplannable_examples().count(file) == 0)
+      products.push_back(file);
   }
   return products;
 }
