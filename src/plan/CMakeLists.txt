@@ -3,6 +3,7 @@ add_library(grasp_plan
   planning_context.cpp
   separability.cpp
   and_or_graph.cpp
+  sequence_choice.cpp
   partitionings.cpp
   decomposer.cpp
   expand.cpp

@@ -191,7 +191,16 @@ PlanResult plan(PlanningContext& context, Decomposer& decomposer, SeparabilityTe
   r.status = e.status;
   r.reason = std::move(e.reason);
   r.warnings = std::move(e.warnings);
-  r.sequence = first_sequence(r.graph);
+  {
+    const UpAxis up = context.request().up.value_or(
+        context.has_geometry() ? context.assembly().up.value_or(UpAxis::plus_z) : UpAxis::plus_z);
+    r.prefer = context.request().prefer;
+    const ChosenTree t = choose_tree(r.graph, r.prefer, up);
+    if (t.found) {
+      r.sequence = tree_sequence(r.graph, t.arcs);
+      r.cost = t.cost;
+    }
+  }
   // The run's statistics, before any diagnosis of a missing sequence adds to the counters.
   r.stats.expand = e.stats;
   r.stats.separable = separability.stats();
@@ -256,47 +265,9 @@ PlanResult plan(const Assembly& assembly, const ConnectionGraph& graph,
   return plan(context);
 }
 
-namespace {
-
-void linearise(const AndOrGraph& g, int node, const std::vector<int>& choice,
-               std::vector<Operation>& out) {
-  const int a = choice[static_cast<std::size_t>(node)];
-  if (a < 0) return;
-  const AndArc& arc = g.arc(a);
-  out.push_back({g.node(arc.moving), g.node(arc.still), arc.motion});
-  linearise(g, arc.moving, choice, out);
-  linearise(g, arc.still, choice, out);
-}
-
-}  // namespace
-
 std::vector<Operation> first_sequence(const AndOrGraph& graph) {
-  if (graph.node_count() == 0) return {};
-  const std::vector<mpz_class> trees = graph.tree_counts();
-  if (trees[0] == 0) return {};
-  // At each node, of the arcs whose children both have a tree, the one whose moving side holds
-  // the highest part index: read in assembly order, parts then come in as nearly as possible in
-  // the order the file lists them (the crate's screw1 before screw2). Leaves choose nothing.
-  std::vector<int> choice(static_cast<std::size_t>(graph.node_count()), -1);
-  for (int i = 0; i < graph.node_count(); ++i) {
-    if (graph.is_leaf(i)) continue;
-    int best = -1, best_key = -1;
-    for (int a : graph.arcs_of(i)) {
-      const AndArc& arc = graph.arc(a);
-      if (trees[static_cast<std::size_t>(arc.moving)] == 0 ||
-          trees[static_cast<std::size_t>(arc.still)] == 0)
-        continue;
-      const int key = graph.node(arc.moving).members().back();
-      if (key > best_key) {
-        best = a;
-        best_key = key;
-      }
-    }
-    choice[static_cast<std::size_t>(i)] = best;
-  }
-  std::vector<Operation> out;
-  linearise(graph, 0, choice, out);
-  return out;
+  const ChosenTree t = choose_tree(graph, SequencePreference::file_order, UpAxis::plus_z);
+  return t.found ? tree_sequence(graph, t.arcs) : std::vector<Operation>{};
 }
 
 }  // namespace grasp

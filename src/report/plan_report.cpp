@@ -182,6 +182,12 @@ ordered_json plan_json(const Assembly& assembly, const PlanResult& r,
                    {"motion", motion_json(op.motion, scale)}});
   }
   j["sequence"] = std::move(seq);
+  if (!r.sequence.empty()) {
+    j["cost"] = {{"prefer", std::string(to_string(r.prefer))},
+                 {"reorientations", r.cost.reorientations},
+                 {"subassembly_operations", r.cost.subassembly_operations},
+                 {"depth", r.cost.depth}};
+  }
   if (r.status != ExpandStatus::complete || r.sequence.empty()) {
     j["reason"] = r.reason.empty() && assembly.parts.size() < 2 ? "a single part needs no assembly"
                                                                 : r.reason;

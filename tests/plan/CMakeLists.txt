@@ -1,5 +1,6 @@
 grasp_test(grasp_plan_tests
   and_or_graph_test.cpp
+  sequence_choice_test.cpp
   partitionings_test.cpp
   decomposer_test.cpp
   expand_test.cpp

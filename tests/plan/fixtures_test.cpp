@@ -4,6 +4,8 @@
 // measure the work, which the reshaping reduced). Graphs whose JSON exceeds 100 kB are stored as
 // the FNV-1a 64 digest of their compact dump (nlohmann's), with the byte count.
 // File names: <example>.<one|full>.json. The unoptimised build checks the small ones only.
+// The sequences were chosen by what is now `--prefer file-order`, so that is asked for here;
+// the JSON's "cost" came later (sequence_choice_test.cpp checks the chooser).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -95,6 +97,7 @@ TEST_P(PlanFixture, SameGraphAndSequenceAsBefore) {
   const AssemblyAnalysis an = analyse_assembly(a, {});
   PlanRequest rq;
   rq.graph = f.mode;
+  rq.prefer = SequencePreference::file_order;
   const PlanResult r = plan(a, an.graph, rq);
   // Through the JSON writer and back, as the fixture was made.
   ordered_json got = ordered_json::parse(dump_json(plan_json(a, r, {})));
@@ -102,6 +105,11 @@ TEST_P(PlanFixture, SameGraphAndSequenceAsBefore) {
   // "up" came after the fixtures were recorded; no bundled example declares an up axis.
   EXPECT_EQ(got["up"], "+z");
   got.erase("up");
+  if (!got["sequence"].empty()) {
+    EXPECT_EQ(got["cost"]["prefer"], "file-order");
+    EXPECT_LE(got["cost"]["depth"].get<std::size_t>(), got["sequence"].size());
+  }
+  got.erase("cost");
   if (digest) {
     const std::string g = got["graph"].dump();
     EXPECT_EQ(g.size(), want["graph"]["bytes"].get<std::size_t>());

@@ -12,12 +12,15 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "grasp/model/assembly.h"
 #include "grasp/motion/local_freedom.h"
 #include "grasp/plan/interrupt.h"
+#include "grasp/plan/sequence_choice.h"
 
 namespace grasp {
 
@@ -90,6 +93,11 @@ struct PlanRequest {
   // path planner. A run that is stopped returns what it has, marked as interrupted.
   Interrupt interrupt;
   std::function<void(const PlanProgress&)> progress;  // optional
+  // Which AND-tree of the graph becomes the sequence (`--prefer`; docs/planning.md "The
+  // sequence"). The graph does not depend on it.
+  SequencePreference prefer = SequencePreference::reorientations;
+  // The up axis of the reorientations (`--up`); unset: the assembly's, else +z.
+  std::optional<UpAxis> up;
 };
 
 }  // namespace grasp

@@ -10,7 +10,8 @@
 //
 // The method and the separability test are plug-ins: plan(context, decomposer, separability)
 // runs EXPAND with any Decomposer and any SeparabilityTest (tests and benchmarks inject theirs);
-// the other forms build the request's method and GeometricSeparability.
+// the other forms build the request's method and GeometricSeparability. The sequence is the
+// AND-tree of least cost for the request's preference (choose_tree, sequence_choice.h).
 #pragma once
 
 #include <cstdint>
@@ -28,6 +29,7 @@
 #include "grasp/plan/plan_request.h"
 #include "grasp/plan/planning_context.h"
 #include "grasp/plan/separability.h"
+#include "grasp/plan/sequence_choice.h"
 
 namespace grasp {
 
@@ -57,12 +59,6 @@ struct AssemblyAnalysis {
 
 // ---- planning ----
 
-// One disassembly operation: `moving` travels along `motion` away from `still`.
-struct Operation {
-  PartSet moving, still;
-  Motion motion;
-};
-
 struct PlanStats {
   double seconds = 0.0;  // the whole planning run
   ExpandStats expand;
@@ -78,6 +74,10 @@ struct PlanResult {
   std::string reason;  // why there is no sequence, or why the run stopped
   std::vector<std::string> warnings;
   std::vector<Operation> sequence;  // one disassembly sequence, first removal first
+  // How the sequence was chosen (PlanRequest::prefer) and its cost (meaningful when `sequence`
+  // is not empty; the cost is computed for file-order too).
+  SequencePreference prefer = SequencePreference::reorientations;
+  SequenceCost cost;
   PlanStats stats;
 };
 
@@ -104,11 +104,11 @@ struct NodeDecomposition {
 };
 [[nodiscard]] NodeDecomposition decompose_node(PlanningContext& context, const PartSet& node);
 
-// One disassembly sequence of the AND/OR graph: at every node, among the arcs whose children
-// both have a complete AND-tree, the one whose moving side holds the highest part index (first
-// in order of addition on ties), so that in assembly order parts come in as nearly as possible
-// in file order; operations in depth-first order (a node's operation, then its moving child's,
-// then its still child's). Empty when the root has no complete AND-tree.
+// The file-order disassembly sequence of the AND/OR graph (`--prefer file-order`): at every
+// node, among the arcs whose children both have a complete AND-tree, the one whose moving side
+// holds the highest part index (first in order of addition on ties), so that in assembly order
+// parts come in as nearly as possible in file order; operations in depth-first order
+// (tree_sequence). Empty when the root has no complete AND-tree.
 [[nodiscard]] std::vector<Operation> first_sequence(const AndOrGraph& graph);
 
 }  // namespace grasp
