@@ -60,6 +60,7 @@ grasp_test(grasp_contact_tests
 )
 grasp_test(grasp_report_tests
   report/plan_report_test.cpp
+  report/plan_words_examples_test.cpp
 )
 grasp_test(grasp_cli_tests
   apps/cli_test.cpp

@@ -58,6 +58,7 @@ struct PlanArgs {
   std::optional<std::string> dot;
   bool allow_interference = false;
   std::optional<std::string> up;  // unset: the file's up axis (glTF: +y), else +z
+  std::string prefer = "reorientations";  // which AND-tree is shown (docs/planning.md)
 };
 
 // The FILE argument every command takes, and --parts (what a part is in a B-rep file).

@@ -100,6 +100,12 @@ void add_plan_command(CLI::App& app, PlanArgs& args) {
                   "The world axis that points up in the words (\"from above\"): +x, -x, +y, -y, "
                   "+z, -z (default: the file's, +y for glTF/GLB, else +z)")
       ->type_name("AXIS");
+  cmd->add_option("--prefer", args.prefer,
+                  "Which sequence of the AND/OR graph is shown: reorientations (fewest turns of "
+                  "the product, then fewest subassemblies, then most parallel), depth (most "
+                  "parallel first), file-order (parts in the order the file lists them)")
+      ->check(CLI::IsMember({"reorientations", "depth", "file-order"}))
+      ->capture_default_str();
   cmd->add_flag("--allow-interference", args.allow_interference,
                 "Plan even when parts interpenetrate (they are reported as warnings)");
   cmd->add_flag("-q,--quiet", args.input.quiet,
@@ -115,6 +121,7 @@ int run_plan(const PlanArgs& args, const Console& console) {
   request.separable.motions = parse_motion_model(args.motions);
   request.graph = parse_graph_mode(args.graph);
   request.decompose.connected = !args.no_connected;
+  request.prefer = parse_sequence_preference(args.prefer);
   if (args.contact.tolerance) request.tolerance = *args.contact.tolerance;
   std::optional<UpAxis> up;
   if (args.up) {
@@ -124,6 +131,7 @@ int run_plan(const PlanArgs& args, const Console& console) {
       throw UsageError(std::string("--up: ") + e.what());
     }
   }
+  request.up = up;
   Output json = open_output(args.json, true, "json");
   Output dot = open_output(args.dot, false, "dot");
   if (dot.to_stdout) throw UsageError("--dot needs a file name");
@@ -167,7 +175,8 @@ int run_plan(const PlanArgs& args, const Console& console) {
   if (result.status == ExpandStatus::interrupted)
     console.warning("planning interrupted: the graph below is partial");
 
-  const PlanReportContext context{request.method, request.separable.motions, an.seconds, up};
+  const PlanReportContext context{request.method, request.separable.motions, an.seconds, up,
+                                  &an.graph};
   if (json.to_stdout || json.file.is_open())
     write_output(json, dump_json(plan_json(assembly, result, context)));
   if (dot.file.is_open()) {

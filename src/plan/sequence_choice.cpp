@@ -144,7 +144,8 @@ std::vector<int> least_depths(const AndOrGraph& g) {
     for (int a : g.arcs_of(i)) {
       const int d = std::max(depth[static_cast<std::size_t>(g.arc(a).moving)],
                              depth[static_cast<std::size_t>(g.arc(a).still)]);
-      if (d < kInf) depth[static_cast<std::size_t>(i)] = std::min(depth[static_cast<std::size_t>(i)], d + 1);
+      if (d < kInf)
+        depth[static_cast<std::size_t>(i)] = std::min(depth[static_cast<std::size_t>(i)], d + 1);
     }
   }
   return depth;

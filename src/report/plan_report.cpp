@@ -4,9 +4,12 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
+#include "grasp/contact/connection_graph.h"
 #include "grasp/geom/types.h"
+#include "grasp/plan/sequence_choice.h"
 #include "report/detail/numbers.h"
 
 namespace grasp {
@@ -16,8 +19,9 @@ using ordered_json = nlohmann::ordered_json;
 using report_detail::direction;
 using report_detail::number;
 using report_detail::output_scale;
-using report_detail::text_number;
-using report_detail::text_vec;
+using report_detail::people_number;
+using report_detail::people_seconds;
+using report_detail::people_vec;
 using report_detail::vec;
 
 ordered_json indices(const PartSet& s) {
@@ -37,6 +41,20 @@ std::string names(const Assembly& a, const PartSet& s) {
   return out;
 }
 
+// "1 node", "2 nodes"; "1 query", "2 queries".
+std::string count(long long n, const std::string& singular) {
+  std::string word = singular;
+  if (n != 1) {
+    if (word.size() > 1 && word.back() == 'y') {
+      word.back() = 'i';
+      word += "es";
+    } else {
+      word += "s";
+    }
+  }
+  return std::to_string(n) + " " + word;
+}
+
 // Which coordinate axis v is parallel to (0, 1, 2), or -1.
 int axis_of(const Vec3& v) {
   for (int k = 0; k < 3; ++k)
@@ -47,7 +65,7 @@ int axis_of(const Vec3& v) {
 // "along -z", "along (0.6, 0, 0.8)".
 std::string along(const Vec3& d) {
   const int k = axis_of(d);
-  if (k < 0) return "along " + text_vec(d, 1.0);
+  if (k < 0) return "along " + people_vec(d, 1.0);
   return std::string("along ") + (d[k] > 0 ? "+" : "-") + "xyz"[k];
 }
 
@@ -58,7 +76,7 @@ std::string along(const Vec3& d) {
 // "from the left (-x)"); for any other up axis each names its world axis in parentheses.
 std::string from_side(const Vec3& d, UpAxis up_axis) {
   const int k = axis_of(d);
-  if (k < 0) return "from direction " + text_vec(d, 1.0);
+  if (k < 0) return "from direction " + people_vec(d, 1.0);
   const Vec3 up = up_vector(up_axis);
   const Vec3 right = std::abs(up.x()) > 0.5 ? Vec3(0, 1, 0) : Vec3(1, 0, 0);
   const Vec3 back = up.cross(right);
@@ -77,11 +95,11 @@ std::string from_side(const Vec3& d, UpAxis up_axis) {
 // "x" for a line parallel to x, else the direction.
 std::string line_name(const Vec3& axis) {
   const int k = axis_of(axis);
-  return k < 0 ? text_vec(axis, 1.0) : std::string(1, "xyz"[k]);
+  return k < 0 ? people_vec(axis, 1.0) : std::string(1, "xyz"[k]);
 }
 
 std::string degrees(double radians) {
-  return text_number(radians * 180.0 / std::numbers::pi, 1000.0) + "°";
+  return people_number(radians * 180.0 / std::numbers::pi, 1000.0) + "°";
 }
 
 // Short motion label for the DOT picture.
@@ -221,32 +239,65 @@ UpAxis report_up_axis(const Assembly& assembly, const PlanReportContext& context
   return context.up.value_or(assembly.up.value_or(UpAxis::plus_z));
 }
 
-std::string describe_assembly_step(const Assembly& a, const Operation& op,
-                                   std::optional<UpAxis> up_choice) {
+namespace {
+
+// One assembly step in words: `moving` (names or "subassembly A") brought to `target` (the
+// parts it is joined to), with `so_far` ("3 parts assembled so far") after the target when
+// given, then the side it comes from and the motion.
+std::string step_words(const Assembly& a, const std::string& moving, const std::string& target,
+                       const std::string& so_far, const Motion& mo, UpAxis up) {
   const double scale = output_scale(a);
-  const UpAxis up = up_choice.value_or(a.up.value_or(UpAxis::plus_z));
-  const std::string m = names(a, op.moving), s = names(a, op.still);
-  const Motion& mo = op.motion;
+  // "Add x to y (3 parts assembled so far), from above": the comma keeps the side with the
+  // motion rather than with the count.
+  const std::string to = target + (so_far.empty() ? " " : " (" + so_far + "), ");
   switch (mo.type) {
     case MotionType::translation:
       // Removal along d: it arrives from side d, travelling along -d.
-      return "Add " + m + " to " + s + " " + from_side(mo.direction, up) + " (translation " +
+      return "Add " + moving + " to " + to + from_side(mo.direction, up) + " (translation " +
              along(-mo.direction) + ")";
     case MotionType::twist:
-      return "Screw " + m + " into " + s + " " + from_side(mo.axis, up) + " (twist about " +
-             line_name(mo.axis) + " through " + text_vec(mo.axis_point, scale) + ", pitch " +
-             text_number(std::abs(mo.pitch), scale) + (mo.pitch < 0 ? ", left-hand" : "") + ")";
+      return "Screw " + moving + " into " + to + from_side(mo.axis, up) + " (twist about " +
+             line_name(mo.axis) + " through " + people_vec(mo.axis_point, scale) + ", pitch " +
+             people_number(std::abs(mo.pitch), scale) + (mo.pitch < 0 ? ", left-hand" : "") + ")";
     case MotionType::rotation:
-      return "Bring " + m + " to " + s + " " + from_side(mo.exit, up) + ", then turn it " +
+      return "Bring " + moving + " to " + to + from_side(mo.exit, up) + ", then turn it " +
              degrees(mo.angle) + " into place (rotation about " + line_name(mo.axis) + " through " +
-             text_vec(mo.axis_point, scale) + ")";
+             people_vec(mo.axis_point, scale) + ")";
     case MotionType::path:
-      return "Bring " + m + " to " + s + " along the planned path (" +
-             std::to_string(mo.poses.size()) + " poses)";
+      return "Bring " + moving + " to " + to + "along the planned path (" +
+             count(static_cast<long long>(mo.poses.size()), "pose") + ")";
     case MotionType::unspecified:
-      return "Join " + m + " and " + s + " (a path exists; the path planner did not give it)";
+      return "Join " + moving + " and " + to + "(a path exists; the path planner did not give it)";
   }
   return "";
+}
+
+// "A", "B", ..., "Z", "AA", "AB", ...: the name of the k-th subassembly announced.
+std::string letter_name(int k) {
+  std::string out;
+  for (int n = k + 1; n > 0; n = (n - 1) / 26)
+    out.insert(out.begin(), static_cast<char>('A' + (n - 1) % 26));
+  return out;
+}
+
+// The parts of `still` linked to `moving` in the connection graph (touching, or within the
+// clearance), in index order.
+PartSet touched(const ConnectionGraph& graph, const PartSet& moving, const PartSet& still) {
+  PartSet out(still.universe());
+  for (const Link& l : graph.links) {
+    if (l.a >= still.universe() || l.b >= still.universe()) continue;
+    if (moving.contains(l.a) && still.contains(l.b)) out.insert(l.b);
+    if (moving.contains(l.b) && still.contains(l.a)) out.insert(l.a);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string describe_assembly_step(const Assembly& a, const Operation& op,
+                                   std::optional<UpAxis> up_choice) {
+  const UpAxis up = up_choice.value_or(a.up.value_or(UpAxis::plus_z));
+  return step_words(a, names(a, op.moving), names(a, op.still), "", op.motion, up);
 }
 
 void write_plan_text(std::ostream& out, const Assembly& a, const PlanResult& r,
@@ -256,19 +307,101 @@ void write_plan_text(std::ostream& out, const Assembly& a, const PlanResult& r,
     out << "No assembly sequence for " << a.name << ": "
         << (r.reason.empty() ? "a single part needs no assembly" : r.reason) << ".\n";
   } else {
-    out << "Assembly sequence for " << a.name << " (" << a.parts.size() << " parts, "
-        << r.sequence.size() << " steps):\n";
-    int step = 1;
-    for (auto it = r.sequence.rbegin(); it != r.sequence.rend(); ++it)
-      out << "  " << step++ << ". " << describe_assembly_step(a, *it, up) << ".\n";
+    // Assembly order: the reverse of the disassembly sequence. A step whose moving side was the
+    // result of an earlier step joins a subassembly made separately (docs/planning.md "The
+    // sequence": the still side is built first, then the moving side on its own, then the two
+    // are joined); such sides are named A, B, ... when their first step comes.
+    const std::vector<Operation> steps(r.sequence.rbegin(), r.sequence.rend());
+    const std::size_t n = steps.size();
+    std::vector<PartSet> result;
+    for (const Operation& op : steps) {
+      PartSet joined = op.moving;
+      joined |= op.still;
+      result.push_back(joined);
+    }
+    std::vector<std::size_t> sub_of_join;  // the steps that join a subassembly
+    for (std::size_t k = 0; k < n; ++k) {
+      if (steps[k].moving.size() < 2) continue;
+      for (std::size_t i = 0; i < k; ++i)
+        if (result[i] == steps[k].moving) {
+          sub_of_join.push_back(k);
+          break;
+        }
+    }
+    // The subassembly each step works on: the smallest joined-later moving side holding its
+    // result (the sides form a tree, so the smallest is the innermost); n for the product.
+    std::vector<std::size_t> owner(n, n);
+    for (std::size_t k = 0; k < n; ++k) {
+      for (std::size_t j : sub_of_join) {
+        if (j <= k || !result[k].is_subset_of(steps[j].moving)) continue;
+        if (owner[k] == n || steps[j].moving.size() < steps[owner[k]].moving.size()) owner[k] = j;
+      }
+    }
+    std::vector<std::string> label(n);  // per joining step: "A", "B", ...
+    int named = 0;
+    std::unordered_map<PartSet, int, PartSetHash> last;  // each workpiece's last hemisphere
+    out << "Assembly sequence for " << a.name << " ("
+        << count(static_cast<long long>(a.parts.size()), "part") << ", "
+        << count(static_cast<long long>(n), "step") << "):\n";
+    for (std::size_t k = 0; k < n; ++k) {
+      const Operation& op = steps[k];
+      // Announce the subassemblies this step starts, outermost first.
+      std::vector<std::size_t> chain;
+      for (std::size_t o = owner[k]; o != n; o = owner[o])
+        if (label[o].empty()) chain.push_back(o);
+      for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+        label[*it] = letter_name(named++);
+        out << "  Subassembly " << label[*it]
+            << ", made separately: " << names(a, steps[*it].moving) << ".\n";
+      }
+      const std::string where = owner[k] == n ? "the product" : "subassembly " + label[owner[k]];
+      // Turning over: the step's hemisphere against the last one of its workpiece.
+      const Hemisphere h = approach_hemisphere(op.motion, up_vector(up));
+      const auto found = last.find(op.still);
+      const Hemisphere before =
+          found == last.end() ? Hemisphere::level : static_cast<Hemisphere>(found->second);
+      if (h != Hemisphere::level && before != Hemisphere::level && h != before)
+        out << "  Turn " << where << " over: step " << k + 1 << " comes from "
+            << (h == Hemisphere::above ? "above" : "below") << ".\n";
+      last.erase(op.still);
+      last.erase(op.moving);
+      last[result[k]] = static_cast<int>(h == Hemisphere::level ? before : h);
+
+      const bool joins_sub = !label[k].empty();
+      const std::string moving = joins_sub ? "subassembly " + label[k] : names(a, op.moving);
+      const PartSet target =
+          context.contacts != nullptr ? touched(*context.contacts, op.moving, op.still) : op.still;
+      const long long so_far = op.still.size();
+      std::string note = owner[k] == n ? count(so_far, "part") + " assembled so far"
+                                       : "subassembly " + label[owner[k]] + ", " +
+                                             count(so_far, "part") + " so far";
+      const std::string target_words =
+          target.empty() ? "the " + count(so_far, "part") + " assembled" : names(a, target);
+      if (target.empty()) note.clear();
+      out << "  " << k + 1 << ". " << step_words(a, moving, target_words, note, op.motion, up)
+          << ".\n";
+    }
+    const SequenceCost& c = r.cost;
+    out << "Chosen for "
+        << (r.prefer == SequencePreference::file_order ? "file order (--prefer file-order)"
+            : r.prefer == SequencePreference::depth
+                ? "most parallelism (--prefer depth)"
+                : "fewest reorientations (--prefer reorientations)")
+        << ": " << count(c.reorientations, "reorientation") << ", "
+        << count(c.subassembly_operations, "subassembly operation") << ", depth " << c.depth
+        << ".\n";
   }
   const PlanStats& s = r.stats;
-  out << "AND/OR graph: " << r.graph.node_count() << " nodes, " << r.graph.arc_count()
-      << " AND-arcs, " << (r.graph.node_count() > 0 ? r.graph.tree_count_string() : "0")
-      << " AND-trees" << (r.status == ExpandStatus::interrupted ? " (partial: interrupted)" : "")
-      << ". " << s.separable.calls << " SEPARABLE calls, " << s.sweeps.misses + s.sweeps.uncached
-      << " part-part sweeps (" << s.sweeps.hits << " cache hits), " << s.separable.path_queries
-      << " path-planner queries, " << text_number(s.seconds, 1.0) << " s.\n";
+  const std::string trees = r.graph.node_count() > 0 ? r.graph.tree_count_string() : "0";
+  out << "AND/OR graph: " << count(r.graph.node_count(), "node") << ", "
+      << count(r.graph.arc_count(), "AND-arc") << ", " << trees
+      << (trees == "1" ? " AND-tree" : " AND-trees")
+      << (r.status == ExpandStatus::interrupted ? " (partial: interrupted)" : "") << ". "
+      << count(s.separable.calls, "SEPARABLE call") << ", "
+      << count(s.sweeps.misses + s.sweeps.uncached, "part-part sweep") << " ("
+      << count(s.sweeps.hits, "cache hit") << "), "
+      << count(s.separable.path_queries, "path-planner query") << ", " << people_seconds(s.seconds)
+      << ".\n";
 }
 
 void write_plan_dot(std::ostream& out, const Assembly& a, const AndOrGraph& g) {

@@ -664,16 +664,47 @@ TEST(CliPlan, WordsInAssemblyOrder) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
   const std::vector<std::string> out = lines(r.out);
-  ASSERT_GE(out.size(), 6U) << r.out;
+  ASSERT_GE(out.size(), 7U) << r.out;
   EXPECT_EQ(out[0], "Assembly sequence for crate (5 parts, 4 steps):");
-  expect_matches(out[1], "^  1\\. Add cargo to box from (the left|above)");
-  expect_matches(out[2], "^  2\\. Add lid to box and cargo from ");
+  // Each step names the parts of the still side it touches (README: the cargo sits in the box;
+  // the lid's top plate lies on the box's walls and its left plate against the box's open
+  // end, clear of the cargo; each screw's head bears on the lid's left plate and its shank
+  // passes through it into the box floor).
+  expect_matches(out[1],
+                 "^  1\\. Add cargo to box \\(1 part assembled so far\\), from (the left|above)");
+  expect_matches(out[2], "^  2\\. Add lid to box \\(2 parts assembled so far\\), from ");
   EXPECT_EQ(out[3],
-            "  3. Screw screw1 into box, cargo and lid from the left (-x) (twist about x through "
-            "(0, 15, 5), pitch 1).");
-  expect_matches(out[4], "^  4\\. Screw screw2 into box, cargo, lid and screw1 from the left");
-  expect_matches(out[5],
+            "  3. Screw screw1 into box and lid (3 parts assembled so far), from the left (-x) "
+            "(twist about x through (0, 15, 5), pitch 1).");
+  expect_matches(
+      out[4],
+      "^  4\\. Screw screw2 into box and lid \\(4 parts assembled so far\\), from the left");
+  // Both trees (the screws' two orders) cost the same: no turn, no subassembly, depth 4.
+  EXPECT_EQ(out[5],
+            "Chosen for fewest reorientations (--prefer reorientations): 0 reorientations, 0 "
+            "subassembly operations, depth 4.");
+  expect_matches(out[6],
                  "^AND/OR graph: 10 nodes, 6 AND-arcs, 2 AND-trees\\. [0-9]+ SEPARABLE calls");
+}
+
+// --prefer picks the cost; the JSON's "cost" reports the chosen tree's. The simple assembly's
+// two trees: block1 up then the peg unscrewed along +x, or the peg first; both a chain of two
+// single-part steps (no turn: only one step is vertical), so the cost is the same.
+TEST(CliPlan, PreferSelectsTheCostAndTheJsonReportsIt) {
+  for (const char* prefer : {"reorientations", "depth", "file-order"}) {
+    const nlohmann::json j = plan_json({simple_assembly(), "--prefer", prefer});
+    EXPECT_EQ(j["cost"], nlohmann::json({{"prefer", prefer},
+                                         {"reorientations", 0},
+                                         {"subassembly_operations", 0},
+                                         {"depth", 2}}))
+        << prefer;
+  }
+  const RunResult bad = run_cli({"plan", simple_assembly(), "--prefer", "fastest"});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--prefer"), std::string::npos) << bad.err;
+  // No sequence, no cost.
+  const nlohmann::json none = plan_json({simple_assembly(), "--motions", "translations"});
+  EXPECT_FALSE(none.contains("cost"));
 }
 
 TEST(CliPlan, ThreadedPegNeedsTwists) {
@@ -839,7 +870,8 @@ std::string stacked_y() {
 std::vector<std::string> words_without_time(const RunResult& r) {
   EXPECT_EQ(r.status, 0) << r.err;
   std::vector<std::string> out = lines(r.out);
-  if (!out.empty()) out.back() = std::regex_replace(out.back(), std::regex("[^ ]+ s\\.$"), "T s.");
+  if (!out.empty())
+    out.back() = std::regex_replace(out.back(), std::regex("[^ ]+ m?s\\.$"), "T s.");
   return out;
 }
 
@@ -847,8 +879,10 @@ std::vector<std::string> words_without_time(const RunResult& r) {
 // words stay; with -x up the open left side is the top, and every part comes from above.
 TEST(CliPlan, UpChangesTheCratesWords) {
   const std::vector<std::string> plain = words_without_time(run_cli({"plan", crate(), "--quiet"}));
-  ASSERT_EQ(plain.size(), 6U);
-  EXPECT_EQ(plain[1], "  1. Add cargo to box from the left (-x) (translation along +x).");
+  ASSERT_EQ(plain.size(), 7U);
+  EXPECT_EQ(plain[1],
+            "  1. Add cargo to box (1 part assembled so far), from the left (-x) (translation "
+            "along +x).");
   EXPECT_EQ(words_without_time(run_cli({"plan", crate(), "--up", "+z", "--quiet"})), plain);
   EXPECT_EQ(words_without_time(run_cli({"plan", crate(), "--up", "z", "--quiet"})), plain);
   EXPECT_EQ(words_without_time(run_cli({"plan", crate(), "--up", "+y", "--quiet"})), plain);
@@ -856,22 +890,27 @@ TEST(CliPlan, UpChangesTheCratesWords) {
       words_without_time(run_cli({"plan", crate(), "--up", "-x", "--quiet"}));
   const std::vector<std::string> want = {
       plain[0],
-      "  1. Add cargo to box from above (-x) (translation along +x).",
-      "  2. Add lid to box and cargo from above (-x) (translation along +x).",
-      "  3. Screw screw1 into box, cargo and lid from above (-x) (twist about x through "
-      "(0, 15, 5), pitch 1).",
-      "  4. Screw screw2 into box, cargo, lid and screw1 from above (-x) (twist about x through "
-      "(0, 45, 5), pitch 1).",
-      plain[5]};
+      "  1. Add cargo to box (1 part assembled so far), from above (-x) (translation along +x).",
+      "  2. Add lid to box (2 parts assembled so far), from above (-x) (translation along +x).",
+      "  3. Screw screw1 into box and lid (3 parts assembled so far), from above (-x) (twist "
+      "about x through (0, 15, 5), pitch 1).",
+      "  4. Screw screw2 into box and lid (4 parts assembled so far), from above (-x) (twist "
+      "about x through (0, 45, 5), pitch 1).",
+      plain[5],
+      plain[6]};
   EXPECT_EQ(minus_x, want);
   // +x up turns the same side into the bottom.
   const std::vector<std::string> plus_x =
       words_without_time(run_cli({"plan", crate(), "--up", "+x", "--quiet"}));
-  ASSERT_EQ(plus_x.size(), 6U);
-  EXPECT_EQ(plus_x[1], "  1. Add cargo to box from below (-x) (translation along +x).");
+  ASSERT_EQ(plus_x.size(), 7U);
+  EXPECT_EQ(plus_x[1],
+            "  1. Add cargo to box (1 part assembled so far), from below (-x) (translation along "
+            "+x).");
 }
 
-// --up changes nothing but the words and "up": the same graph, counts and sequence.
+// --up changes the words and "up"; it also says which steps are vertical, so under --prefer
+// reorientations it may change the sequence chosen. The crate's steps all run along x: with
+// any up axis both its trees cost the same (no turn), so graph, counts, sequence and cost stay.
 TEST(CliPlan, UpChangesOnlyTheUpKeyOfTheJson) {
   nlohmann::json plain = plan_json({crate()});
   EXPECT_EQ(plain["up"], "+z");  // a .grasp.json that declares nothing: +z
@@ -891,15 +930,20 @@ TEST(CliPlan, UpChangesOnlyTheUpKeyOfTheJson) {
 TEST(CliPlan, GltfIsYUpUnlessUpSaysOtherwise) {
   const std::vector<std::string> plain =
       words_without_time(run_cli({"plan", stacked_y(), "--quiet"}));
-  ASSERT_EQ(plain.size(), 3U);
-  EXPECT_EQ(plain[0], "Assembly sequence for stacked_y (2 parts, 1 steps):");
-  EXPECT_EQ(plain[1], "  1. Add top to bottom from above (+y) (translation along -y).");
+  ASSERT_EQ(plain.size(), 4U);
+  EXPECT_EQ(plain[0], "Assembly sequence for stacked_y (2 parts, 1 step):");
+  EXPECT_EQ(plain[1],
+            "  1. Add top to bottom (1 part assembled so far), from above (+y) (translation along "
+            "-y).");
   EXPECT_EQ(words_without_time(run_cli({"plan", stacked_y(), "--up", "y", "--quiet"})), plain);
   const std::vector<std::string> z_up =
       words_without_time(run_cli({"plan", stacked_y(), "--up", "+z", "--quiet"}));
-  ASSERT_EQ(z_up.size(), 3U);
-  EXPECT_EQ(z_up[1], "  1. Add top to bottom from the back (+y) (translation along -y).");
+  ASSERT_EQ(z_up.size(), 4U);
+  EXPECT_EQ(z_up[1],
+            "  1. Add top to bottom (1 part assembled so far), from the back (+y) (translation "
+            "along -y).");
   EXPECT_EQ(z_up[2], plain[2]);
+  EXPECT_EQ(z_up[3], plain[3]);
   nlohmann::json y = plan_json({stacked_y()});
   nlohmann::json z = plan_json({stacked_y(), "--up", "+z"});
   EXPECT_EQ(y["up"], "+y");

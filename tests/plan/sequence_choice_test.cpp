@@ -13,12 +13,11 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 #include <tuple>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "grasp/model/error.h"
 #include "grasp/plan/and_or_graph.h"
@@ -112,8 +111,7 @@ SequenceCost brute_cost(const AndOrGraph& g, const TreePtr& t, const Vec3& up) {
 }
 
 std::tuple<int, int, int> key(const SequenceCost& c, SequencePreference p) {
-  if (p == SequencePreference::depth)
-    return {c.depth, c.reorientations, c.subassembly_operations};
+  if (p == SequencePreference::depth) return {c.depth, c.reorientations, c.subassembly_operations};
   return {c.reorientations, c.subassembly_operations, c.depth};
 }
 
@@ -146,8 +144,7 @@ bool is_tree(const AndOrGraph& g, const std::vector<int>& arcs) {
 // adds the number of trees enumerated to `enumerated`.
 void check_against_brute_force(const AndOrGraph& g, const std::vector<UpAxis>& ups,
                                const std::string& what, std::size_t* enumerated = nullptr) {
-  std::vector<std::unique_ptr<std::vector<TreePtr>>> memo(
-      static_cast<std::size_t>(g.node_count()));
+  std::vector<std::unique_ptr<std::vector<TreePtr>>> memo(static_cast<std::size_t>(g.node_count()));
   const std::vector<TreePtr>& trees = all_trees(g, 0, memo);
   EXPECT_EQ(mpz_class(static_cast<unsigned long>(trees.size())), g.tree_count()) << what;
   if (enumerated != nullptr) *enumerated += trees.size();
@@ -164,8 +161,8 @@ void check_against_brute_force(const AndOrGraph& g, const std::vector<UpAxis>& u
     for (SequencePreference p : {SequencePreference::reorientations, SequencePreference::depth,
                                  SequencePreference::file_order}) {
       const ChosenTree c = choose_tree(g, p, up);
-      const std::string where = what + ", --prefer " + std::string(to_string(p)) + ", up " +
-                                std::string(to_string(up));
+      const std::string where =
+          what + ", --prefer " + std::string(to_string(p)) + ", up " + std::string(to_string(up));
       ASSERT_EQ(c.found, !trees.empty()) << where;
       if (trees.empty()) continue;
       ASSERT_TRUE(is_tree(g, c.arcs)) << where;
@@ -372,8 +369,7 @@ AndOrGraph random_graph(std::mt19937& rng, int parts) {
       if (a.empty() || b.empty()) continue;
       const int ia = g.add_node(a), ib = g.add_node(b);
       bool dup = false;
-      for (int arc : g.arcs_of(i))
-        dup = dup || (g.arc(arc).moving == ia && g.arc(arc).still == ib);
+      for (int arc : g.arcs_of(i)) dup = dup || (g.arc(arc).moving == ia && g.arc(arc).still == ib);
       if (!dup) g.add_arc(i, ia, ib, motion());
     }
   }
@@ -388,8 +384,8 @@ TEST(SequenceChoice, RandomGraphsMatchTheBruteForce) {
     const AndOrGraph g = random_graph(rng, parts);
     if (g.tree_count() > 100000) continue;
     if (g.tree_count() > 0) ++with_trees;
-    check_against_brute_force(g, {UpAxis::plus_z, UpAxis::minus_y}, "random graph " +
-                                                                       std::to_string(round));
+    check_against_brute_force(g, {UpAxis::plus_z, UpAxis::minus_y},
+                              "random graph " + std::to_string(round));
     ++checked;
     if (::testing::Test::HasFailure()) break;
   }

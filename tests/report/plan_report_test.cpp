@@ -11,8 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "grasp/contact/connection_graph.h"
 #include "grasp/model/assembly.h"
 #include "grasp/model/motion.h"
+#include "grasp/plan/and_or_graph.h"
 
 namespace grasp {
 namespace {
@@ -110,7 +112,8 @@ TEST(PlanWords, PlanTextTakesTheUpAxisFromTheContext) {
   context.up = UpAxis::plus_y;
   std::ostringstream out;
   write_plan_text(out, two_parts(), r, context);
-  EXPECT_NE(out.str().find("  1. Add cap to base from above (+y) (translation along -y).\n"),
+  EXPECT_NE(out.str().find("  1. Add cap to base (1 part assembled so far), from above (+y) "
+                           "(translation along -y).\n"),
             std::string::npos)
       << out.str();
 }
@@ -133,6 +136,111 @@ TEST(PlanJson, UpComesRightAfterMotions) {
   context.up = UpAxis::minus_x;
   EXPECT_EQ(plan_json(a, r, context)["up"], "-x");
   EXPECT_EQ(report_up_axis(a, context), UpAxis::minus_x);
+}
+
+// Numbers for people: 3 significant digits, no exponent, times in ms below a second; counts
+// singular for one. The expected strings are the rounding done by hand.
+TEST(PlanWords, NumbersRoundedAndCountsSingularForOne) {
+  Assembly a = two_parts();
+  PlanResult r;
+  r.graph = AndOrGraph(PartSet::all(2));
+  const int base = r.graph.add_node(PartSet::of(2, {0})),
+            cap = r.graph.add_node(PartSet::of(2, {1}));
+  // A screw through (12.3456, 0, 1234.5) of pitch 0.0125: 12.3, 0, 1230 (1234.5 to 3 digits)
+  // and 0.0125 (3 digits already).
+  const Motion screw = Motion::twist({12.3456, 0, 1234.5}, {0, 0, 1}, 0.0125);
+  r.graph.add_arc(0, cap, base, screw);
+  r.sequence.push_back({PartSet::of(2, {1}), PartSet::of(2, {0}), screw});
+  r.cost = {0, 0, 1};
+  r.stats.seconds = 0.0697532;
+  r.stats.separable.calls = 1;
+  r.stats.sweeps.misses = 1;
+  r.stats.sweeps.hits = 1;
+  r.stats.separable.path_queries = 1;
+  std::ostringstream out;
+  write_plan_text(out, a, r, {});
+  EXPECT_EQ(out.str(),
+            "Assembly sequence for pair (2 parts, 1 step):\n"
+            "  1. Screw cap into base (1 part assembled so far), from above (twist about z through "
+            "(12.3, 0, 1230), pitch 0.0125).\n"
+            "Chosen for fewest reorientations (--prefer reorientations): 0 reorientations, 0 "
+            "subassembly operations, depth 1.\n"
+            "AND/OR graph: 3 nodes, 1 AND-arc, 1 AND-tree. 1 SEPARABLE call, 1 part-part sweep "
+            "(1 cache hit), 1 path-planner query, 69.8 ms.\n");
+  // Above a second, seconds; 999.96 ms rounds up to 1000 ms (no decimals left).
+  r.stats.seconds = 12.345;
+  std::ostringstream slow;
+  write_plan_text(slow, a, r, {});
+  EXPECT_NE(slow.str().find(", 12.3 s.\n"), std::string::npos) << slow.str();
+  r.stats.seconds = 0.99996;
+  std::ostringstream edge;
+  write_plan_text(edge, a, r, {});
+  EXPECT_NE(edge.str().find(", 1000 ms.\n"), std::string::npos) << edge.str();
+}
+
+// Without a connection graph every part of the still side is named; with one, only those the
+// moving side is linked to. Three parts: a base, a post on it, a cap on the post only.
+TEST(PlanWords, OnlyTheTouchedPartsAreNamed) {
+  Assembly a;
+  a.name = "stack";
+  a.parts.resize(3);
+  a.parts[0].name = "base";
+  a.parts[1].name = "post";
+  a.parts[2].name = "cap";
+  ConnectionGraph contacts;
+  contacts.part_count = 3;
+  contacts.links.resize(2);
+  contacts.links[0].a = 0;
+  contacts.links[0].b = 1;
+  contacts.links[1].a = 1;
+  contacts.links[1].b = 2;
+  PlanResult r;
+  r.sequence.push_back(
+      {PartSet::of(3, {2}), PartSet::of(3, {0, 1}), Motion::translation({0, 0, 1})});
+  r.sequence.push_back({PartSet::of(3, {1}), PartSet::of(3, {0}), Motion::translation({0, 0, 1})});
+  PlanReportContext context;
+  std::ostringstream all;
+  write_plan_text(all, a, r, context);
+  EXPECT_NE(all.str().find("  2. Add cap to base and post (2 parts assembled so far), from above"),
+            std::string::npos)
+      << all.str();
+  context.contacts = &contacts;
+  std::ostringstream touched;
+  write_plan_text(touched, a, r, context);
+  EXPECT_NE(touched.str().find("  2. Add cap to post (2 parts assembled so far), from above"),
+            std::string::npos)
+      << touched.str();
+}
+
+// A product turned over on the main line: the base gets a part from below, then one from
+// above: one note, naming the product and the step.
+TEST(PlanWords, TurningTheProductOver) {
+  Assembly a;
+  a.name = "sandwich";
+  a.parts.resize(3);
+  a.parts[0].name = "middle";
+  a.parts[1].name = "bottom";
+  a.parts[2].name = "top";
+  PlanResult r;
+  // Disassembly: top up, then bottom down. Assembly: bottom from below, top from above.
+  r.sequence.push_back(
+      {PartSet::of(3, {2}), PartSet::of(3, {0, 1}), Motion::translation({0, 0, 1})});
+  r.sequence.push_back({PartSet::of(3, {1}), PartSet::of(3, {0}), Motion::translation({0, 0, -1})});
+  std::ostringstream out;
+  write_plan_text(out, a, r, {});
+  EXPECT_NE(out.str().find("  1. Add bottom to middle (1 part assembled so far), from below "
+                           "(translation along +z).\n"
+                           "  Turn the product over: step 2 comes from above.\n"
+                           "  2. Add top to middle and bottom (2 parts assembled so far), from "
+                           "above (translation along -z).\n"),
+            std::string::npos)
+      << out.str();
+  // With +x up both steps are level: no note.
+  PlanReportContext x_up;
+  x_up.up = UpAxis::plus_x;
+  std::ostringstream level;
+  write_plan_text(level, a, r, x_up);
+  EXPECT_EQ(level.str().find("Turn"), std::string::npos) << level.str();
 }
 
 }  // namespace

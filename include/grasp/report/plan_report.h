@@ -16,6 +16,7 @@
 #include <ostream>
 #include <string>
 
+#include "grasp/contact/connection_graph.h"
 #include "grasp/model/assembly.h"
 #include "grasp/model/motion.h"
 #include "grasp/plan/planner.h"
@@ -29,6 +30,9 @@ struct PlanReportContext {
   // The up axis of the words ("from above" is the side up points to). Unset: the one the file
   // declares (Assembly::up; +y for glTF), else +z. Changes the words and the JSON's "up" only.
   std::optional<UpAxis> up;
+  // The connection graph the plan was made from: each step in words names only the parts of
+  // the still side linked to the moving side. Not owned; null: the whole still side is named.
+  const ConnectionGraph* contacts = nullptr;
 };
 
 // The up axis the report uses: context.up, else assembly.up, else +z.
@@ -42,12 +46,16 @@ struct PlanReportContext {
 // One motion as JSON: {"type": "translation", "direction": [..]} etc. (docs/design.md).
 [[nodiscard]] nlohmann::ordered_json motion_json(const Motion& motion, double scale);
 
-// The sequence in assembly order ("1. Place cargo into box from above (translation along −z)."),
-// then a summary line with the graph's size; or the reason no sequence exists.
-// Sides are named for report_up_axis(assembly, context).
+// The sequence in assembly order, one numbered step a line ("1. Add cargo to box (1 part
+// assembled so far), from the left (-x) (translation along +x)."), with lines announcing the
+// subassemblies made separately ("Subassembly A, made separately: ...", later steps call it
+// "subassembly A") and the turns ("Turn the product over: step 9 comes from below."); then
+// the chosen tree's cost and a summary line with the graph's size; or the reason no sequence
+// exists. Sides are named for report_up_axis(assembly, context); docs/cli.md "The plan in words".
 void write_plan_text(std::ostream& out, const Assembly& assembly, const PlanResult& result,
                      const PlanReportContext& context = {});
-// One assembly step in words (the reverse of disassembly operation `op`), without numbering;
+// One assembly step in words (the reverse of disassembly operation `op`), without numbering,
+// naming the whole still side ("Add cap to base from above (translation along -z)");
 // `up` unset: assembly.up, else +z.
 [[nodiscard]] std::string describe_assembly_step(const Assembly& assembly, const Operation& op,
                                                  std::optional<UpAxis> up = std::nullopt);

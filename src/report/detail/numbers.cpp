@@ -1,6 +1,7 @@
 // Printed numbers shared by the report writers (report/detail/numbers.h).
 #include "report/detail/numbers.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -48,6 +49,35 @@ std::string text_number(double x, double scale) {
 std::string text_vec(const Vec3& v, double scale) {
   return "(" + text_number(v.x(), scale) + ", " + text_number(v.y(), scale) + ", " +
          text_number(v.z(), scale) + ")";
+}
+
+std::string people_number(double x, double scale) {
+  double t = tidy(x, scale);
+  if (!(std::abs(t) >= 1e-6 * scale)) return "0";  // also NaN: no digits worth showing
+  // Round to 3 significant digits, then print as many decimals as the rounding keeps: the
+  // exponent is taken again after rounding (999.7 becomes 1000, which needs none).
+  int e = static_cast<int>(std::floor(std::log10(std::abs(t))));
+  const double unit = std::pow(10.0, e - 2);
+  t = std::round(t / unit) * unit;
+  e = static_cast<int>(std::floor(std::log10(std::abs(t))));
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", std::max(0, 2 - e), t);
+  std::string out = buf;
+  if (out.find('.') != std::string::npos) {  // "5.00" is 5: trailing zeros add nothing
+    out.erase(out.find_last_not_of('0') + 1);
+    if (out.back() == '.') out.pop_back();
+  }
+  return out == "-0" ? "0" : out;
+}
+
+std::string people_vec(const Vec3& v, double scale) {
+  return "(" + people_number(v.x(), scale) + ", " + people_number(v.y(), scale) + ", " +
+         people_number(v.z(), scale) + ")";
+}
+
+std::string people_seconds(double seconds) {
+  if (seconds < 1.0) return people_number(seconds * 1000.0, 1000.0) + " ms";
+  return people_number(seconds, seconds) + " s";
 }
 
 }  // namespace grasp::report_detail

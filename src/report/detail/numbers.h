@@ -25,4 +25,11 @@ namespace grasp::report_detail {
 [[nodiscard]] std::string text_number(double x, double scale);
 [[nodiscard]] std::string text_vec(const Vec3& v, double scale);  // "(1, 0, 2.5)"
 
+// Numbers for people (the plan in words): tidied, then rounded to 3 significant digits and
+// written without an exponent ("0.0698", "12.3", "1230", "0").
+[[nodiscard]] std::string people_number(double x, double scale);
+[[nodiscard]] std::string people_vec(const Vec3& v, double scale);  // "(12.3, 0, 5)"
+// A duration: "69.8 ms" below a second, else "1.23 s".
+[[nodiscard]] std::string people_seconds(double seconds);
+
 }  // namespace grasp::report_detail
