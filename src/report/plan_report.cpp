@@ -1,5 +1,6 @@
 #include "grasp/report/plan_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -76,10 +77,29 @@ std::string along(const Vec3& d) {
 // "from the left (-x)"); for any other up axis each names its world axis in parentheses.
 std::string from_side(const Vec3& d, UpAxis up_axis) {
   const int k = axis_of(d);
-  if (k < 0) return "from direction " + people_vec(d, 1.0);
   const Vec3 up = up_vector(up_axis);
   const Vec3 right = std::abs(up.x()) > 0.5 ? Vec3(0, 1, 0) : Vec3(1, 0, 0);
   const Vec3 back = up.cross(right);
+  if (k < 0) {
+    // Between the sides: name those it leans towards, the nearest first ("from above and the
+    // right (0.6, 0, 0.8)"), then the direction itself.
+    const Vec3 u = d.normalized();
+    struct Lean {
+      double amount;
+      std::string side;
+    };
+    std::vector<Lean> leans;
+    const double v = u.dot(up), r = u.dot(right), b = u.dot(back);
+    if (std::abs(v) > 1e-3) leans.push_back({std::abs(v), v > 0 ? "above" : "below"});
+    if (std::abs(r) > 1e-3) leans.push_back({std::abs(r), r > 0 ? "the right" : "the left"});
+    if (std::abs(b) > 1e-3) leans.push_back({std::abs(b), b > 0 ? "the back" : "the front"});
+    std::stable_sort(leans.begin(), leans.end(),
+                     [](const Lean& x, const Lean& y) { return x.amount > y.amount; });
+    std::string words;
+    for (std::size_t i = 0; i < leans.size(); ++i)
+      words += (i == 0 ? "" : i + 1 == leans.size() ? " and " : ", ") + leans[i].side;
+    return "from " + words + " " + people_vec(d, 1.0);
+  }
   Vec3 e = Vec3::Zero();
   e[k] = d[k] > 0 ? 1.0 : -1.0;
   const std::string axis = std::string(d[k] > 0 ? "+" : "-") + "xyz"[k];

@@ -87,12 +87,26 @@ TEST(PlanWords, TheFilesUpAxisIsTheDefaultAndAChoiceOverridesIt) {
             "Add cap to base from the back (+y) (translation along -y)");
 }
 
-TEST(PlanWords, ObliqueDirectionsAreGivenAsVectors) {
-  // No axis to name: the same words whatever is up.
-  for (UpAxis up : {UpAxis::plus_z, UpAxis::plus_y, UpAxis::minus_x}) {
-    EXPECT_EQ(describe_assembly_step(two_parts(), removal({0.6, 0, 0.8}), up),
-              "Add cap to base from direction (0.6, 0, 0.8) (translation along (-0.6, 0, -0.8))");
-  }
+// Between the sides: the sides it leans towards, nearest first, then the vector (world axes).
+// (0.6, 0, 0.8) removed: with +z up 0.8 above and 0.6 right; with +y up back is -z, so +z is
+// the front (0.8) and +x the right (0.6); with -x up, +x is below (0.6) and back = up x right
+// = (-x) x (+y) = -z, so +z is the front (0.8).
+TEST(PlanWords, ObliqueDirectionsNameTheSidesTheyLeanTowards) {
+  const Assembly a = two_parts();
+  const Operation op = removal({0.6, 0, 0.8});
+  EXPECT_EQ(describe_assembly_step(a, op, UpAxis::plus_z),
+            "Add cap to base from above and the right (0.6, 0, 0.8) (translation along (-0.6, 0, "
+            "-0.8))");
+  EXPECT_EQ(describe_assembly_step(a, op, UpAxis::plus_y),
+            "Add cap to base from the front and the right (0.6, 0, 0.8) (translation along (-0.6, "
+            "0, -0.8))");
+  EXPECT_EQ(describe_assembly_step(a, op, UpAxis::minus_x),
+            "Add cap to base from the front and below (0.6, 0, 0.8) (translation along (-0.6, 0, "
+            "-0.8))");
+  // Three sides: (-2, 3, -6)/7 with +z up leans 6/7 below, 3/7 back, 2/7 left.
+  EXPECT_EQ(describe_assembly_step(a, removal(Vec3(-2, 3, -6) / 7.0), UpAxis::plus_z),
+            "Add cap to base from below, the back and the left (-0.286, 0.429, -0.857) "
+            "(translation along (0.286, -0.429, 0.857))");
 }
 
 TEST(PlanWords, ScrewsAndTurnsUseTheUpAxisToo) {
