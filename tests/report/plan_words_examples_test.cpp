@@ -89,6 +89,7 @@ void expect_words(const Words& got, const std::vector<std::string>& want,
 
 // --graph one: the first complete tree in the search order, which joins subassemblies.
 TEST(PlanWordsExamples, DoorbellFirstTree) {
+  if (kReduced) GTEST_SKIP() << "the doorbell is slow in the unoptimised build; checked in Release";
   const std::vector<std::string> want = {
       "Assembly sequence for doorbell (22 parts, 21 steps):",
       "  Subassembly A, made separately: terminal 2 and terminal nut 2.",
