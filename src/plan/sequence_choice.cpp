@@ -53,6 +53,13 @@ bool subassembly_step(const AndOrGraph& g, const AndArc& a) {
 // The file-order rule's key: the highest part index of the moving side.
 int file_key(const AndOrGraph& g, int arc) { return g.node(g.arc(arc).moving).members().back(); }
 
+// Between arcs of equal cost: the one whose moving side has fewer parts (a part added to the
+// base rather than a subassembly brought to it), then the file-order rule.
+bool preferred_on_tie(const AndOrGraph& g, int a, int b) {
+  const int sa = g.node(g.arc(a).moving).size(), sb = g.node(g.arc(b).moving).size();
+  return sa != sb ? sa < sb : file_key(g, a) > file_key(g, b);
+}
+
 // Nodes children first: a child is a strict subset of its parent.
 std::vector<int> by_size(const AndOrGraph& g) {
   std::vector<int> order(static_cast<std::size_t>(g.node_count()));
@@ -106,7 +113,7 @@ ChosenTree choose_by_reorientations(const AndOrGraph& g, UpAxis up) {
                        std::get<1>(s) + std::get<1>(m) + (subassembly_step(g, arc) ? 1 : 0),
                        1 + std::max(std::get<2>(s), std::get<2>(m))};
         const int prev = w[next].first;
-        if (c < b[next] || (c == b[next] && prev >= 0 && file_key(g, a) > file_key(g, prev))) {
+        if (c < b[next] || (c == b[next] && prev >= 0 && preferred_on_tie(g, a, prev))) {
           b[next] = c;
           w[next] = {a, hs};
         }
@@ -196,7 +203,7 @@ ChosenTree choose_by_depth(const AndOrGraph& g, UpAxis up) {
         if (to != next) continue;
         const Pair c{s.first + m.first + turn,
                      s.second + m.second + (subassembly_step(g, arc) ? 1 : 0)};
-        if (c < best || (c == best && how.first >= 0 && file_key(g, a) > file_key(g, how.first))) {
+        if (c < best || (c == best && how.first >= 0 && preferred_on_tie(g, a, how.first))) {
           best = c;
           how = {a, hs};
         }

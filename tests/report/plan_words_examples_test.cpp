@@ -163,16 +163,12 @@ TEST(PlanWordsExamples, DoorbellFewestReorientations) {
   if (kReduced) GTEST_SKIP() << "the full doorbell graph is slow in the unoptimised build";
   const std::vector<std::string> want = {
       "Assembly sequence for doorbell (22 parts, 21 steps):",
-      // The yoke and the bobbins are put together apart, upside down on the bobbins (the
-      // larger parts stay), then set on the base plate: each workpiece is worked from one side.
-      "  Subassembly A, made separately: yoke, bobbin 1 and bobbin 2.",
-      "  Subassembly B, made separately: yoke and bobbin 1.",
-      "  1. Add yoke to bobbin 1 (subassembly B, 1 part so far), from below (translation along "
-      "+z).",
-      "  2. Add subassembly B to bobbin 2 (subassembly A, 1 part so far), from below "
-      "(translation along +z).",
-      "  3. Add subassembly A to base plate (1 part assembled so far), from above (translation "
-      "along -z).",
+      // Every tree of no turn and no subassembly operation costs the same; ties go to the
+      // arc that adds one part, so the parts come one at a time onto the base plate.
+      "  1. Add yoke to base plate (1 part assembled so far), from above (translation along "
+      "-z).",
+      "  2. Add bobbin 1 to yoke (2 parts assembled so far), from above (translation along -z).",
+      "  3. Add bobbin 2 to yoke (3 parts assembled so far), from above (translation along -z).",
       "  4. Screw core 1 into base plate, yoke and bobbin 1 (4 parts assembled so far), from "
       "above (twist about z through (0, 0, 0), pitch 1).",
       "  5. Screw core 2 into base plate, yoke and bobbin 2 (5 parts assembled so far), from "
@@ -209,9 +205,7 @@ TEST(PlanWordsExamples, DoorbellFewestReorientations) {
       "about z through (85, 35, 0), pitch 0.8).",
       "  21. Screw terminal nut 2 into terminal 2 (21 parts assembled so far), from above "
       "(twist about z through (85, 35, 0), pitch 0.8).",
-      // No turn, and no step joins two sides of several parts (subassembly A, three parts,
-      // goes onto the base plate alone), so every step has a single part on one side and the
-      // depth is the number of steps.
+      // No turn, no subassembly: each step adds one part, so the depth is the number of steps.
       "Chosen for fewest reorientations (--prefer reorientations): 0 reorientations, 0 "
       "subassembly operations, depth 21.",
   };

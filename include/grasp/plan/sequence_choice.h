@@ -63,10 +63,11 @@ struct ChosenTree {
 };
 
 // The AND-tree that minimises the preference's cost, and that cost (for file-order: the
-// file-order tree and its cost). Exact. Ties are broken at each node by the file-order rule
-// (the arc whose moving side holds the highest part index, then the first added), between
-// states by Hemisphere's order. Time O(nodes + arcs) for reorientations, O((nodes + arcs) * D)
-// for depth, D the least depth of a tree; both times the 3 x 3 hemisphere states.
+// file-order tree and its cost). Exact. Ties are broken at each node by the arc whose moving
+// side has fewer parts, then the file-order rule (the moving side holding the highest part
+// index, then the arc added first), between states by Hemisphere's order. Time O(nodes + arcs) for
+// reorientations, O((nodes + arcs) * D) for depth, D the least depth of a tree; both times the 3 x
+// 3 hemisphere states.
 [[nodiscard]] ChosenTree choose_tree(const AndOrGraph& graph, SequencePreference preference,
                                      UpAxis up);
 
