@@ -1,6 +1,6 @@
 // Which AND-tree of the AND/OR graph becomes the sequence shown (`grasp plan --prefer`), by an
 // explicit cost computed exactly by dynamic programming over the graph — never by enumerating
-// its trees (the friction tester's full graph has about 10^15). docs/planning.md "The sequence"
+// its trees (the doorbell's full graph has 9.3·10^13). docs/planning.md "The sequence"
 // states the rules; in short:
 //
 //   reorientations  the number of times a workpiece must be turned over: along the assembly
