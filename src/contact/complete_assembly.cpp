@@ -185,6 +185,9 @@ std::vector<Contact> pair_contacts(const PartFeatures& fa, const PartFeatures& f
       detail::sphere_curved_contact(context, faces.first, faces.second, true, contacts);
     } else if (tb == SurfaceType::sphere && ta != SurfaceType::freeform) {
       detail::sphere_curved_contact(context, faces.first, faces.second, false, contacts);
+    } else if (ta == SurfaceType::torus || tb == SurfaceType::torus ||
+               (ta == SurfaceType::cone && tb == SurfaceType::cone)) {
+      detail::coaxial_contact(context, faces.first, faces.second, contacts);
     }
   }
   if (options.polyhedral_contacts) detail::polyhedral_contacts(context, pairs, contacts);

@@ -126,10 +126,11 @@ bool on_face(const Part& part, int face, const Vec3& p, double slack) {
 
 struct Sample {
   Vec3 point;
-  Vec3 normal;  // outward normal of the non-ball face (or the socket) at point
+  Vec3 normal;  // outward normal of face_other (the non-ball face, the socket) at point
 };
 
-// The contact of the samples that lie on both faces, seen from part a.
+// The contact of the samples that lie on both faces, seen from part a. `face_ball` is the face
+// whose outward normal is the samples' reversed (the ball; in coaxial pairs, the first face).
 void emit(const RuleContext& c, int face_ball, int face_other, bool a_is_ball,
           const std::vector<Sample>& samples, std::vector<Contact>& out) {
   const PartFeatures& fb = a_is_ball ? c.a : c.b;
@@ -242,7 +243,86 @@ void ball_sphere(const RuleContext& c, int face_ball, int face_other, bool a_is_
   emit(c, face_ball, face_other, a_is_ball, samples, out);
 }
 
+// Rings every 15° about (origin, axis) at meridian point (r, z), with outward normal (nr, nz) of
+// the face that the normals describe.
+std::vector<Sample> ring(const Revolution& s, double r, double z, double nr, double nz) {
+  const Vec3 e2 = s.axis.cross(s.ref);
+  std::vector<Sample> samples;
+  for (int k = 0; k < kRingSamples; ++k) {
+    const double theta = kTwoPi * k / kRingSamples;
+    const Vec3 e = std::cos(theta) * s.ref + std::sin(theta) * e2;
+    samples.push_back({Vec3(s.origin + z * s.axis + r * e), Vec3(nr * e + nz * s.axis)});
+  }
+  return samples;
+}
+
+bool coaxial(const Revolution& x, const Vec3& point, const Vec3& axis, double tol, double ang) {
+  return x.axis.cross(axis).norm() <= std::sin(ang) &&
+         (point - x.origin - x.axis.dot(point - x.origin) * x.axis).norm() <= tol;
+}
+
 }  // namespace
+
+void coaxial_contact(const RuleContext& c, int face_a, int face_b, std::vector<Contact>& out) {
+  const Surface& sa = c.a.part->faces[face_a].surface;
+  const Surface& sb = c.b.part->faces[face_b].surface;
+  const double tol = c.tolerance;
+  // A torus (an O-ring, a fillet) on a plane ⟂ its axis or in a coaxial bore / on a shaft.
+  const auto torus_with = [&](const ToroidalSurface& t, const Surface& other, int face_t,
+                              int face_o, bool a_is_torus) {
+    if (!t.convex) return;
+    const std::optional<Revolution> rt = revolution_of(Surface{t});
+    std::vector<Sample> samples;  // normals: the other face's
+    if (const auto* p = std::get_if<PlanarSurface>(&other)) {
+      if (p->normal.cross(rt->axis).norm() > std::sin(c.angular_tolerance)) return;
+      const double h = p->normal.dot(rt->origin - p->origin);  // torus centre above the plane
+      if (std::abs(h - t.minor_radius) > tol) return;
+      const double z = -h * rt->axis.dot(p->normal);  // the plane's height along the axis
+      const double nz = rt->axis.dot(p->normal);
+      samples = ring(*rt, t.major_radius, z, 0.0, nz > 0 ? 1.0 : -1.0);
+    } else if (const auto* cy = std::get_if<CylindricalSurface>(&other)) {
+      if (!coaxial(*rt, cy->axis_point, cy->axis.normalized(), tol, c.angular_tolerance)) return;
+      if (!cy->convex && std::abs(cy->radius - (t.major_radius + t.minor_radius)) <= tol) {
+        samples = ring(*rt, cy->radius, 0.0, -1.0, 0.0);  // in a bore: its wall faces inwards
+      } else if (cy->convex && std::abs(cy->radius - (t.major_radius - t.minor_radius)) <= tol) {
+        samples = ring(*rt, cy->radius, 0.0, 1.0, 0.0);  // on a shaft
+      } else {
+        return;
+      }
+    } else {
+      return;
+    }
+    emit(c, face_t, face_o, a_is_torus, samples, out);
+  };
+  if (const auto* t = std::get_if<ToroidalSurface>(&sa)) {
+    torus_with(*t, sb, face_a, face_b, true);
+    return;
+  }
+  if (const auto* t = std::get_if<ToroidalSurface>(&sb)) {
+    torus_with(*t, sa, face_b, face_a, false);
+    return;
+  }
+  // A taper in its seat: coaxial cones of one apex and half-angle, one convex and one concave,
+  // over a common axial interval; rings at both ends of it (the constraints of a surface of
+  // revolution are those of its end circles, as for a cylinder, thesis §3.1.4).
+  const auto* ka = std::get_if<ConicalSurface>(&sa);
+  const auto* kb = std::get_if<ConicalSurface>(&sb);
+  if (ka == nullptr || kb == nullptr || ka->convex == kb->convex) return;
+  if (ka->axis.normalized().dot(kb->axis.normalized()) < std::cos(c.angular_tolerance)) return;
+  if ((ka->apex - kb->apex).norm() > tol) return;
+  if (std::abs(ka->half_angle - kb->half_angle) > c.angular_tolerance) return;
+  const double t0 = std::max(ka->t_min, kb->t_min), t1 = std::min(ka->t_max, kb->t_max);
+  if (t1 - t0 <= tol) return;
+  const std::optional<Revolution> rb = revolution_of(sb);
+  const double sa_ = std::sin(rb->half_angle), ca = std::cos(rb->half_angle);
+  const double sign = kb->convex ? 1.0 : -1.0;  // b's outward normal (sign·cos α, −sign·sin α)
+  std::vector<Sample> samples;
+  for (double t : {t0, t1}) {
+    const std::vector<Sample> r = ring(*rb, t * sa_ / ca, t, sign * ca, -sign * sa_);
+    samples.insert(samples.end(), r.begin(), r.end());
+  }
+  emit(c, face_a, face_b, true, samples, out);
+}
 
 void sphere_curved_contact(const RuleContext& c, int face_a, int face_b, bool a_is_sphere,
                            std::vector<Contact>& out) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "grasp/contact/connection_graph.h"
@@ -222,6 +223,116 @@ TEST(BallContact, BallInASocketOfItsRadiusTouchesTheWholeFace) {
   EXPECT_FALSE(t.contains({0, 0, -1}));
   EXPECT_FALSE(t.contains(Vec3(1, 0, -0.2).normalized()));
   EXPECT_EQ(curved(complete_assembly(model(5.1), no_clearance()), 0, 1), nullptr);
+}
+
+// ---- Coaxial surfaces of revolution (coaxial_contact) ----------------------------------------
+
+const Contact* curved_of(const ConnectionGraph& g) { return curved(g, 0, 1); }
+
+// An O-ring (torus: centre circle 10, tube 2) lying on a plate's top face z = 0 with its centre at
+// z = 2: they touch along the circle of radius 10 in z = 0, the plate's normal +z everywhere; the
+// ring may rise and slide on the plate: a half-space. Centred at z = 2.1 it floats: no contact.
+TEST(CoaxialContact, ORingOnAPlateTouchesAlongItsCentreCircle) {
+  const auto model = [](double z) {
+    return load(R"({"name": "plate", "shape": {"type": "box", "size": [40, 40, 5],
+        "translation": [-20, -20, -5]}},
+        {"name": "ring", "shape": {"type": "torus", "major_radius": 10, "minor_radius": 2,
+        "translation": [0, 0, )" + std::to_string(z) + "]}}");
+  };
+  const Assembly a = model(2.0);
+  const ConnectionGraph g = complete_assembly(a);
+  const Contact* c = curved_of(g);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->surfaces[0], SurfaceType::plane);
+  EXPECT_EQ(c->surfaces[1], SurfaceType::torus);
+  ASSERT_EQ(c->points.size(), 24u);
+  for (std::size_t i = 0; i < 24; ++i) {
+    EXPECT_NEAR(c->points[i].z(), 0.0, 1e-9);
+    EXPECT_NEAR(std::hypot(c->points[i].x(), c->points[i].y()), 10.0, 1e-9);
+    EXPECT_LT((c->normals[i] - Vec3(0, 0, 1)).norm(), 1e-9);
+  }
+  const TranslationCone t = translational_freedom(g, just(2, 1));
+  EXPECT_EQ(t.kind, TranslationCone::Kind::half_space) << to_string(t.kind);
+  EXPECT_EQ(curved_of(complete_assembly(model(2.1), no_clearance())), nullptr);
+}
+
+// The O-ring in a bore of radius 12 = 10 + 2 (block z 0..20, ring centred at z = 10): the ring
+// of contact at the ring's outer equator, the bore's normals pointing at the axis; the O-ring
+// slides along the bore: a line. In a bore of 12.2 it touches nothing; on a shaft of radius
+// 8 = 10 − 2 it touches the shaft along its inner equator, normals outwards.
+TEST(CoaxialContact, ORingInABoreAndOnAShaft) {
+  const auto bore = [](double r) {
+    return load(R"({"name": "block", "shape": {"type": "difference", "of": [
+        {"type": "box", "size": [40, 40, 20], "translation": [-20, -20, 0]},
+        {"type": "cylinder", "radius": )" + std::to_string(r) + R"(, "height": 20}]}},
+        {"name": "ring", "shape": {"type": "torus", "major_radius": 10, "minor_radius": 2,
+        "translation": [0, 0, 10]}})");
+  };
+  const Assembly a = bore(12.0);
+  const ConnectionGraph g = complete_assembly(a);
+  const Contact* c = curved_of(g);
+  ASSERT_NE(c, nullptr);
+  ASSERT_EQ(c->points.size(), 24u);
+  for (std::size_t i = 0; i < 24; ++i) {
+    const Vec3& p = c->points[i];
+    EXPECT_NEAR(p.z(), 10.0, 1e-9);
+    EXPECT_NEAR(std::hypot(p.x(), p.y()), 12.0, 1e-9);
+    EXPECT_NEAR(c->normals[i].dot(Vec3(-p.x(), -p.y(), 0).normalized()), 1.0, 1e-9);
+  }
+  const TranslationCone t = translational_freedom(g, just(2, 1));
+  EXPECT_EQ(t.kind, TranslationCone::Kind::line) << to_string(t.kind);
+  EXPECT_TRUE(t.contains({0, 0, 1}));
+  EXPECT_EQ(curved_of(complete_assembly(bore(12.2), no_clearance())), nullptr);
+
+  const Assembly s = load(R"({"name": "shaft", "shape": {"type": "cylinder", "radius": 8,
+      "height": 20}},
+      {"name": "ring", "shape": {"type": "torus", "major_radius": 10, "minor_radius": 2,
+      "translation": [0, 0, 10]}})");
+  const ConnectionGraph gs = complete_assembly(s);
+  const Contact* on = curved_of(gs);
+  ASSERT_NE(on, nullptr);
+  ASSERT_EQ(on->points.size(), 24u);
+  for (std::size_t i = 0; i < 24; ++i) {
+    const Vec3& p = on->points[i];
+    EXPECT_NEAR(std::hypot(p.x(), p.y()), 8.0, 1e-9);
+    EXPECT_NEAR(on->normals[i].dot(Vec3(p.x(), p.y(), 0).normalized()), 1.0, 1e-9);
+  }
+}
+
+// A taper (cone from radius 5 at z = 0 to 10 at z = 10, half-angle atan ½) in a block of the same
+// height with the same cone cut out: the faces coincide from t = 10 to t = 20 along the axis from
+// the apex at z = −10; rings of contact at both ends. The seat's normals point up and in at the
+// half-angle, so the plug leaves within the cone of half-angle atan ½ ≈ 26.6° about +z. A plug
+// widening to 10.5 has another half-angle: no contact.
+TEST(CoaxialContact, TaperInItsSeatTouchesAlongBothEndCircles) {
+  const auto model = [](double top) {
+    return load(R"({"name": "block", "shape": {"type": "difference", "of": [
+        {"type": "box", "size": [40, 40, 10], "translation": [-20, -20, 0]},
+        {"type": "cone", "radius1": 5, "radius2": 10, "height": 10}]}},
+        {"name": "plug", "shape": {"type": "cone", "radius1": 5, "radius2": )" +
+                std::to_string(top) + R"(, "height": 10}})");
+  };
+  const Assembly a = model(10.0);
+  const ConnectionGraph g = complete_assembly(a);
+  const Contact* c = curved_of(g);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->surfaces[0], SurfaceType::cone);
+  ASSERT_EQ(c->points.size(), 48u);
+  int bottom = 0, top = 0;
+  for (const Vec3& p : c->points) {
+    const double r = std::hypot(p.x(), p.y());
+    if (std::abs(p.z()) < 1e-9 && std::abs(r - 5.0) < 1e-9) ++bottom;
+    if (std::abs(p.z() - 10.0) < 1e-9 && std::abs(r - 10.0) < 1e-9) ++top;
+  }
+  EXPECT_EQ(bottom, 24);
+  EXPECT_EQ(top, 24);
+  const TranslationCone t = translational_freedom(g, just(2, 1));
+  const double in = 20.0 * std::numbers::pi / 180.0, out = 35.0 * std::numbers::pi / 180.0;
+  EXPECT_TRUE(t.contains({0, 0, 1}));
+  EXPECT_TRUE(t.contains({std::sin(in), 0, std::cos(in)}));
+  EXPECT_FALSE(t.contains({std::sin(out), 0, std::cos(out)}));
+  EXPECT_FALSE(t.contains({0, 0, -1}));
+  EXPECT_EQ(curved_of(complete_assembly(model(10.5), no_clearance())), nullptr);
 }
 
 }  // namespace

@@ -49,6 +49,11 @@ void sphere_plane_contact(const RuleContext& c, int face_a, int face_b, bool a_i
 void sphere_curved_contact(const RuleContext& c, int face_a, int face_b, bool a_is_sphere,
                            std::vector<Contact>& out);
 
+// Coaxial surfaces of revolution that touch along circles: a convex torus (an O-ring) on a plane
+// ⟂ its axis, in a bore of radius R + r or on a shaft of radius R − r; a taper in a seat of the
+// same apex and half-angle. Rings of samples with the faces' normals (revolution.cpp).
+void coaxial_contact(const RuleContext& c, int face_a, int face_b, std::vector<Contact>& out);
+
 // Polyhedral contacts between facets that are not face–face (thesis §3.1.3): a convex edge of
 // one part in a planar face of the other (edge–face, also convex edge–concave edge), and a convex
 // vertex in a face (vertex–face, also convex vertex–concave edge or vertex). Aligned convex edges
