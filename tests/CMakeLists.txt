@@ -41,6 +41,7 @@ grasp_test(grasp_geom_tests
 )
 grasp_test(grasp_io_tests
   io/mesh_reader_test.cpp
+  io/curved_facets_test.cpp
   io/occt_reader_test.cpp
   io/occt_bodies_test.cpp
   io/grasp_json_test.cpp
@@ -57,6 +58,7 @@ grasp_test(grasp_contact_tests
   contact/csg_contacts_test.cpp
   contact/clearance_test.cpp
   contact/tolerance_test.cpp
+  contact/faceted_fit_test.cpp
 )
 grasp_test(grasp_report_tests
   report/plan_report_test.cpp

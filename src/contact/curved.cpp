@@ -119,6 +119,12 @@ std::optional<std::pair<double, double>> vertical_interval(const Polygon2& tri, 
   return std::make_pair(lo, hi);
 }
 
+// The length tolerance for comparing the radii and positions of two faces: L plus the fit errors
+// of faces fitted to mesh facets (fit_curved_faces; 0 for exact faces).
+double fit_slack(const RuleContext& c, int face_a, int face_b) {
+  return c.tolerance + c.a.part->faces[face_a].fit_error + c.b.part->faces[face_b].fit_error;
+}
+
 }  // namespace
 
 void cylindrical_contact(const RuleContext& c, int face_a, int face_b, const TrianglePairs& pairs,
@@ -127,11 +133,13 @@ void cylindrical_contact(const RuleContext& c, int face_a, int face_b, const Tri
   const auto* q = std::get_if<CylindricalSurface>(&c.b.part->faces[face_b].surface);
   if (p == nullptr || q == nullptr) return;
   if (p->convex == q->convex) return;  // a shaft in a hole only
-  if (std::abs(p->radius - q->radius) > c.tolerance) return;
+  // Radii and axes of faces fitted to mesh facets are known to within their fit errors.
+  const double fit = fit_slack(c, face_a, face_b);
+  if (std::abs(p->radius - q->radius) > fit) return;
   const AxisFrame f = frame_of(*p);
   if (f.axis.cross(q->axis.normalized()).norm() > c.angular_tolerance) return;
   const Vec3 d = q->axis_point - f.origin;
-  if ((d - d.dot(f.axis) * f.axis).norm() > c.tolerance) return;
+  if ((d - d.dot(f.axis) * f.axis).norm() > fit) return;
 
   const TriangleMesh& ma = c.a.part->mesh;
   const TriangleMesh& mb = c.b.part->mesh;
@@ -209,7 +217,8 @@ void cylinder_plane_contact(const RuleContext& c, int face_a, int face_b, bool a
   const Vec3 n = plane->normal;
   if (std::abs(f.axis.dot(n)) > std::sin(c.angular_tolerance)) return;
   const double h = n.dot(f.origin - plane->origin);
-  if (std::abs(h - f.radius) > c.tolerance) return;  // the shaft rests on the plane's outside
+  // The shaft rests on the plane's outside.
+  if (std::abs(h - f.radius) > fit_slack(c, face_a, face_b)) return;
 
   // The generator of the cylinder that touches the plane, and where the cylinder face has it.
   const Vec3 w = -n;
@@ -279,7 +288,7 @@ void sphere_plane_contact(const RuleContext& c, int face_a, int face_b, bool a_i
   if (sphere == nullptr || plane == nullptr || !sphere->convex) return;
   const Vec3 n = plane->normal;
   const double h = n.dot(sphere->center - plane->origin);
-  if (std::abs(h - sphere->radius) > c.tolerance) return;
+  if (std::abs(h - sphere->radius) > fit_slack(c, face_a, face_b)) return;
   const Vec3 point = sphere->center - h * n;
   // The point must be on the planar face ...
   const PlaneFrame frame(*plane);

@@ -231,7 +231,7 @@ void derive_faces_from_facets(Part& part, double tolerance, double angular_toler
   for (int t = 0; t < count; ++t) {
     if (face_of[t] >= 0) continue;
     face_of[t] = static_cast<int>(faces.size());
-    faces.push_back(AnalyticFace{FreeformSurface{}, {t}, true});
+    faces.push_back(AnalyticFace{FreeformSurface{}, {t}, true, 0.0});
   }
   part.faces = std::move(faces);
 }

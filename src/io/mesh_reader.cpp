@@ -6,7 +6,8 @@
 // blank ("o left bracket" becomes "left"), files the faces of a re-opened object under whatever
 // group came last, and stores coordinates as float; part names are a contract (docs/design.md) and
 // a face in the wrong part is a wrong blocking graph. Every reader yields raw parts in world
-// coordinates; finish() welds them, validates them and derives their planar faces.
+// coordinates; finish() welds them, validates them and derives their planar faces and
+// the cylinders, cones and spheres their facets approximate (curved_facets.cpp).
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -444,7 +445,7 @@ std::vector<RawPart> read_raw(const fs::path& path) {
   return read_with_assimp(path);
 }
 
-// Welds, validates and names the raw parts and derives their planar faces.
+// Welds, validates and names the raw parts and derives their planar and curved faces.
 LoadResult finish(std::vector<RawPart> raw, const fs::path& source, std::string assembly_name,
                   std::optional<UpAxis> up, const LoadOptions& options,
                   std::vector<std::string> warnings) {
@@ -484,6 +485,9 @@ LoadResult finish(std::vector<RawPart> raw, const fs::path& source, std::string 
                        static_cast<double>(i) / static_cast<double>(assembly.parts.size()));
     }
     derive_faces_from_facets(assembly.parts[i], tolerance);
+    // Facet strips of cylinders, cones and spheres become the surfaces they approximate, so
+    // that the analytic contact rules apply and faceting is not read as interference.
+    fit_curved_faces(assembly.parts[i], tolerance);
   }
   if (options.progress) options.progress("deriving faces", 1.0);
   return result;

@@ -17,7 +17,7 @@ class Builder {
     return static_cast<int>(part_.mesh.vertices.size()) - 1;
   }
   int begin_face(Surface surface) {
-    part_.faces.push_back({std::move(surface), {}, false});
+    part_.faces.push_back({std::move(surface), {}, false, 0.0});
     return static_cast<int>(part_.faces.size()) - 1;
   }
   void triangle(int face, int a, int b, int c, const Vec3& outward) {

@@ -89,6 +89,10 @@ struct AnalyticFace {
   Surface surface;
   std::vector<int> triangles;  // indices into the part's mesh
   bool from_facets = false;    // derived from mesh facets rather than read from a CAD model
+  // For a curved surface fitted to mesh facets (fit_curved_faces): the largest distance of the
+  // face's vertices from the fitted surface, which the contact rules add to their tolerance
+  // when they compare its radius and axis. 0 for exact (CAD) and planar faces.
+  double fit_error = 0.0;
 };
 
 // Moves a surface by a rigid pose.
