@@ -59,6 +59,7 @@ grasp_test(grasp_contact_tests
   contact/clearance_test.cpp
   contact/tolerance_test.cpp
   contact/faceted_fit_test.cpp
+  contact/stl_twins_test.cpp
 )
 grasp_test(grasp_report_tests
   report/plan_report_test.cpp

@@ -366,19 +366,19 @@ std::optional<Fit> fit_sphere(const TriangleMesh& mesh, const MeshTopology& topo
     if (delta.norm() <= 1e-15 * (1.0 + c.norm() + radius)) break;
   }
   if (!(radius > 0.0)) return std::nullopt;
-  // Coverage: the normals turn by at least kMinCoverage from their mean.
   Vec3 mean = Vec3::Zero();
   double outward = 0.0;
   for (std::size_t i = 0; i < nm.n.size(); ++i) {
     mean += nm.w[i] * nm.n[i];
     outward += nm.w[i] * nm.n[i].dot(nm.centroid[i] - c);
   }
+  // Coverage: some normal turns by at least half of kMinCoverage from their mean direction (a
+  // whole sphere's mean is near zero: every normal is then far from it).
   double widest = 0.0;
-  for (std::size_t i = 0; i < nm.n.size(); ++i) {
-    for (std::size_t j = i + 1; j < nm.n.size() && widest < kMinCoverage; ++j) {
-      widest = std::max(widest, std::acos(std::clamp(nm.n[i].dot(nm.n[j]), -1.0, 1.0)));
-    }
-    if (widest >= kMinCoverage) break;
+  const Vec3 mean_dir = mean.norm() > 0.0 ? Vec3(mean.normalized()) : Vec3::Zero();
+  for (const Vec3& n : nm.n) {
+    const double turn = mean_dir.isZero() ? kPi : std::acos(std::clamp(n.dot(mean_dir), -1.0, 1.0));
+    widest = std::max(widest, 2.0 * turn);
   }
   if (widest < kMinCoverage) return std::nullopt;
   Fit fit;

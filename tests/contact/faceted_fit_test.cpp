@@ -96,6 +96,10 @@ Assembly load_stl_parts(const test::TempDir& dir, const std::vector<std::pair<st
   return load_assembly(dir.path() / "parts").assembly;
 }
 
+double make_assembly_diagonal(std::vector<Part> parts) {
+  return test::make_assembly(std::move(parts)).bounding_box().diagonal();
+}
+
 int count_cylinders(const Part& p) {
   int n = 0;
   for (const AnalyticFace& f : p.faces) n += surface_type(f.surface) == SurfaceType::cylinder;
@@ -137,6 +141,59 @@ TEST(FacetedFit, ShaftInHoleIsOneCylindricalContactWithoutInterference) {
   EXPECT_EQ(t.kind, TranslationCone::Kind::line);
   ASSERT_EQ(t.lineality.size(), 1u);
   EXPECT_NEAR(std::abs(t.lineality[0].dot(Vec3::UnitZ())), 1.0, 1e-9);
+
+  // A thread can now be declared on the mesh parts: a point on the common surface.
+  Assembly threaded = a;
+  threaded.threads.push_back({Vec3(18, 0, 25), 2.0, Hand::right});
+  const ConnectionGraph gt = complete_assembly(threaded, o);
+  ASSERT_EQ(gt.links.size(), 1u);
+  ASSERT_EQ(gt.links[0].contacts.size(), 1u);
+  EXPECT_EQ(gt.links[0].contacts[0].type, ContactType::threaded);
+  EXPECT_DOUBLE_EQ(gt.links[0].contacts[0].pitch, 2.0);
+}
+
+TEST(FacetedFit, RadiiOfFittedFacesAreComparedWithinTheirFitErrors) {
+  // A 24-facet shaft whose vertices alternate between radii 18 + δ and 18 − δ (δ = 0.001, well
+  // under a tenth of its chord height 0.154): fitted radius 18, fit error δ. A 44-facet hole of
+  // radius 18 + δ/2 (fit error 0). The radii differ by δ/2 = 5e-4, more than the length
+  // tolerance (1e-6 of the diagonal, about 1e-4) but within it plus the fit errors.
+  const double delta = 1e-3;
+  std::vector<Vec3> v;
+  for (const double z : {-10.0, 60.0}) {
+    for (int j = 0; j < 24; ++j) {
+      const double th = 2 * kPi * j / 24, r = 18 + (j % 2 == 0 ? delta : -delta);
+      v.emplace_back(r * std::cos(th), r * std::sin(th), z);
+    }
+  }
+  std::vector<std::vector<int>> faces;
+  std::vector<int> bottom, top;
+  for (int j = 0; j < 24; ++j) {
+    faces.push_back({j, (j + 1) % 24, 24 + (j + 1) % 24, 24 + j});
+    bottom.push_back(23 - j);
+    top.push_back(24 + j);
+  }
+  faces.push_back(bottom);
+  faces.push_back(top);
+  Part shaft = test::make_polyhedron("shaft", v, faces);
+  Part hole = test::as_mesh(tube(18 + 0.5 * delta, 30, 0, 50, 44));
+  hole.name = "housing";
+  const double tol = 1e-6 * make_assembly_diagonal({hole, shaft});
+  ASSERT_EQ(fit_curved_faces(shaft, tol), 1);
+  ASSERT_EQ(fit_curved_faces(hole, tol), 2);
+  const AnalyticFace* fitted = nullptr;
+  for (const AnalyticFace& f : shaft.faces)
+    if (surface_type(f.surface) == SurfaceType::cylinder) fitted = &f;
+  ASSERT_NE(fitted, nullptr);
+  EXPECT_NEAR(std::get<CylindricalSurface>(fitted->surface).radius, 18.0, 1e-9);
+  EXPECT_NEAR(fitted->fit_error, delta, 1e-9);
+  const ConnectionGraph g = test::graph_of({hole, shaft});
+  ASSERT_EQ(g.links.size(), 1u);
+  EXPECT_EQ(test::count_type(g.links[0], ContactType::cylindrical), 1);
+  // Without the fit error the radii are too far apart for the rule.
+  for (AnalyticFace& f : shaft.faces) f.fit_error = 0.0;
+  const ConnectionGraph exact = test::graph_of({hole, shaft});
+  EXPECT_TRUE(exact.links.empty() ||
+              test::count_type(exact.links[0], ContactType::cylindrical) == 0);
 }
 
 TEST(FacetedFit, PlanarFacetsAloneReadTheSamePairAsInterference) {
