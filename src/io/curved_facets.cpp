@@ -199,7 +199,10 @@ std::optional<Fit> fit_axisymmetric(const TriangleMesh& mesh, const Group& g, co
       jac(row, 2) = -1.0;
       if (cone) jac(row, 3) = -t[i];
     }
-    const Eigen::VectorXd delta = jac.colPivHouseholderQr().solve(-res);
+    // Normal equations: the Jacobian's columns are unit-scale (directions, 1, t), so the small
+    // system is well conditioned and costs O(V) per step rather than a tall QR.
+    const Eigen::MatrixXd jtj = jac.transpose() * jac;
+    const Eigen::VectorXd delta = jtj.ldlt().solve(-(jac.transpose() * res));
     if (!delta.allFinite()) return std::nullopt;
     p += delta;
     if (delta.norm() <= 1e-15 * (1.0 + p.norm())) break;
@@ -359,7 +362,8 @@ std::optional<Fit> fit_sphere(const TriangleMesh& mesh, const MeshTopology& topo
       res(row) = r - radius;
       jac.row(row) << -u.x(), -u.y(), -u.z(), -1.0;
     }
-    const Eigen::Vector4d delta = jac.colPivHouseholderQr().solve(-res);
+    const Eigen::Matrix4d jtj = jac.transpose() * jac;
+    const Eigen::Vector4d delta = jtj.ldlt().solve(-(jac.transpose() * res));
     if (!delta.allFinite()) return std::nullopt;
     c += delta.head<3>();
     radius += delta(3);
