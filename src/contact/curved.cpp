@@ -125,6 +125,23 @@ double fit_slack(const RuleContext& c, int face_a, int face_b) {
   return c.tolerance + c.a.part->faces[face_a].fit_error + c.b.part->faces[face_b].fit_error;
 }
 
+// For a curved face fitted to mesh facets (from_facets): its facets lie inside the fitted
+// surface by up to the part's chord height, so a faceted shaft or ball may rest on a plane with a
+// facet while the fitted surface reaches below it. Given the axis' or centre's height `h` above
+// the plane and the fitted radius, true when h lies within that chord height below the radius
+// and the face's lowest vertex is on the plane (within L): the facets touch it.
+bool facets_touch_plane(const RuleContext& c, const PartFeatures& owner, int face,
+                        const PlanarSurface& plane, double h, double radius, double slack) {
+  if (!owner.part->faces[face].from_facets) return false;
+  if (h > radius || h < radius - owner.deflection - slack) return false;
+  double lowest = std::numeric_limits<double>::infinity();
+  const TriangleMesh& m = owner.part->mesh;
+  for (const int t : owner.part->faces[face].triangles) {
+    for (int k = 0; k < 3; ++k) lowest = std::min(lowest, plane.normal.dot(m.corner(t, k) - plane.origin));
+  }
+  return std::abs(lowest) <= c.tolerance;
+}
+
 }  // namespace
 
 void cylindrical_contact(const RuleContext& c, int face_a, int face_b, const TrianglePairs& pairs,
@@ -217,8 +234,14 @@ void cylinder_plane_contact(const RuleContext& c, int face_a, int face_b, bool a
   const Vec3 n = plane->normal;
   if (std::abs(f.axis.dot(n)) > std::sin(c.angular_tolerance)) return;
   const double h = n.dot(f.origin - plane->origin);
-  // The shaft rests on the plane's outside.
-  if (std::abs(h - f.radius) > fit_slack(c, face_a, face_b)) return;
+  // The shaft rests on the plane's outside: its surface, or for a fitted face its facets. The
+  // line of contact is on the plane, at distance `reach` from the axis.
+  const double slack = fit_slack(c, face_a, face_b);
+  double reach = f.radius;
+  if (std::abs(h - f.radius) > slack) {
+    if (!facets_touch_plane(c, fc, face_c, *plane, h, f.radius, slack)) return;
+    reach = h;
+  }
 
   // The generator of the cylinder that touches the plane, and where the cylinder face has it.
   const Vec3 w = -n;
@@ -244,7 +267,7 @@ void cylinder_plane_contact(const RuleContext& c, int face_a, int face_b, bool a
     }
   }
   // Clip each piece of the generator against the planar face's triangles.
-  const Vec3 base = f.origin + f.radius * w;
+  const Vec3 base = f.origin + reach * w;
   const PlaneFrame frame(*plane);
   const TriangleMesh& mp = fp.part->mesh;
   for (const auto& [t0, t1] : merged) {
@@ -288,7 +311,11 @@ void sphere_plane_contact(const RuleContext& c, int face_a, int face_b, bool a_i
   if (sphere == nullptr || plane == nullptr || !sphere->convex) return;
   const Vec3 n = plane->normal;
   const double h = n.dot(sphere->center - plane->origin);
-  if (std::abs(h - sphere->radius) > fit_slack(c, face_a, face_b)) return;
+  const double radial_slack = fit_slack(c, face_a, face_b);
+  if (std::abs(h - sphere->radius) > radial_slack &&
+      !facets_touch_plane(c, fs, face_s, *plane, h, sphere->radius, radial_slack)) {
+    return;
+  }
   const Vec3 point = sphere->center - h * n;
   // The point must be on the planar face ...
   const PlaneFrame frame(*plane);

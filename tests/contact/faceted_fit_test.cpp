@@ -196,6 +196,88 @@ TEST(FacetedFit, RadiiOfFittedFacesAreComparedWithinTheirFitErrors) {
               test::count_type(exact.links[0], ContactType::cylindrical) == 0);
 }
 
+// A 24-facet shaft of radius 18 along x lying on a box top (z = 0), x from −20 to 20; the box
+// spans x in [−30, 30]. Either a vertex ring is at the bottom (axis at z = 18) or a facet lies flat
+// on the box (axis at z = 18 cos(π/24), 0.154 lower than the fitted radius). Both are a line
+// contact along the shaft, normal +z from the box, from x = −20 to 20.
+void expect_line_contact_on_box(double phase, double axis_z) {
+  test::TubeSpec s;
+  s.base = Vec3(-20, 0, axis_z);
+  s.axis = Vec3::UnitX();
+  // Angles are measured from ref about +x; ref at −z turned by `phase`.
+  s.ref = std::cos(phase) * Vec3(0, 0, -1) + std::sin(phase) * Vec3::UnitX().cross(Vec3(0, 0, -1));
+  s.r_out = 18;
+  s.height = 40;
+  s.segments = 24;
+  Part shaft = test::make_tube("shaft", s, /*analytic=*/false);
+  Part box = test::make_box("box", Vec3(-30, -30, -10), Vec3(30, 30, 0), /*analytic=*/false);
+  const double tol = 1e-6 * make_assembly_diagonal({box, shaft});
+  ASSERT_EQ(fit_curved_faces(shaft, tol), 1);
+  const ConnectionGraph g = test::graph_of({box, shaft});
+  ASSERT_EQ(g.links.size(), 1u);
+  const Link& l = g.links[0];
+  ASSERT_EQ(l.contacts.size(), 1u);
+  const Contact& c = l.contacts[0];
+  EXPECT_EQ(c.type, ContactType::cylinder_plane);
+  EXPECT_TRUE(c.normal.isApprox(Vec3::UnitZ(), 1e-9));  // the box's top, outward
+  ASSERT_EQ(c.points.size(), 2u);
+  for (const Vec3& q : c.points) EXPECT_NEAR(q.z(), 0.0, 1e-9);  // on the box's top
+  EXPECT_NEAR((c.points[1] - c.points[0]).norm(), 40.0, 1e-6);
+  EXPECT_GT(test::worst(l, 1, Vec3::UnitZ()), 0.0);
+  EXPECT_LT(test::worst(l, 1, -Vec3::UnitZ()), 0.0);
+}
+
+TEST(FacetedFit, ShaftOnABoxWithAVertexRingDownIsALineContact) {
+  expect_line_contact_on_box(0.0, 18.0);
+}
+
+TEST(FacetedFit, ShaftOnABoxWithAFacetDownIsALineContact) {
+  expect_line_contact_on_box(kPi / 24, 18 * std::cos(kPi / 24));
+}
+
+TEST(FacetedFit, BallOnABoxWithAnEdgeDownIsAPointContact) {
+  // A UV ball of radius 6 (16 rings, 32 sectors) turned so that an edge of its equator ring, not
+  // a vertex, is lowest: its two vertices lie 6 cos(π/32) below the centre, on the box's top.
+  const double r = 6, down = r * std::cos(kPi / 32);
+  Part ball = test::make_ball("ball", Vec3::Zero(), r, 16, /*analytic=*/false);
+  const double c = std::cos(kPi / 32), s = std::sin(kPi / 32);
+  for (Vec3& v : ball.mesh.vertices) {
+    const Vec3 z_turned(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z());  // half a sector
+    v = Vec3(z_turned.x(), -z_turned.z(), z_turned.y()) + Vec3(0, 0, down);   // poles to ±y
+  }
+  ball = test::as_mesh(std::move(ball));
+  Part box = test::make_box("box", Vec3(-30, -30, -10), Vec3(30, 30, 0), /*analytic=*/false);
+  const double tol = 1e-6 * make_assembly_diagonal({box, ball});
+  ASSERT_EQ(fit_curved_faces(ball, tol), 1);
+  const ConnectionGraph g = test::graph_of({box, ball});
+  ASSERT_EQ(g.links.size(), 1u);
+  const Link& l = g.links[0];
+  ASSERT_EQ(l.contacts.size(), 1u);
+  const Contact& k = l.contacts[0];
+  EXPECT_EQ(k.type, ContactType::sphere_plane);
+  EXPECT_TRUE(k.normal.isApprox(Vec3::UnitZ(), 1e-9));
+  ASSERT_EQ(k.points.size(), 1u);
+  EXPECT_NEAR((k.points[0] - Vec3::Zero()).norm(), 0.0, 1e-9);
+  EXPECT_GT(test::worst(l, 1, Vec3::UnitZ()), 0.0);
+  EXPECT_LT(test::worst(l, 1, -Vec3::UnitZ()), 0.0);
+}
+
+TEST(FacetedFit, ShaftJustAboveABoxIsNoContact) {
+  // A facet down, 0.01 above the box (more than L, less than the chord height 0.154): the
+  // facets do not touch, though the fitted cylinder would reach into the box.
+  test::TubeSpec s;
+  s.base = Vec3(-20, 0, 18 * std::cos(kPi / 24) + 0.01);
+  s.axis = Vec3::UnitX();
+  s.ref = std::cos(kPi / 24) * Vec3(0, 0, -1) + std::sin(kPi / 24) * Vec3(0, 1, 0);
+  s.r_out = 18;
+  s.height = 40;
+  s.segments = 24;
+  Part shaft = test::make_tube("shaft", s, /*analytic=*/false);
+  Part box = test::make_box("box", Vec3(-30, -30, -10), Vec3(30, 30, 0), /*analytic=*/false);
+  ASSERT_EQ(fit_curved_faces(shaft, 1e-6 * make_assembly_diagonal({box, shaft})), 1);
+  EXPECT_TRUE(test::graph_of({box, shaft}).links.empty());
+}
+
 TEST(FacetedFit, PlanarFacetsAloneReadTheSamePairAsInterference) {
   // The same files with only planar faces (the loader before the fit): the facets of the two
   // polygons cross by up to the hole's chord height, 18 (1 − cos(π/44)) ≈ 0.046.
