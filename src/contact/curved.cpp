@@ -137,7 +137,8 @@ bool facets_touch_plane(const RuleContext& c, const PartFeatures& owner, int fac
   double lowest = std::numeric_limits<double>::infinity();
   const TriangleMesh& m = owner.part->mesh;
   for (const int t : owner.part->faces[face].triangles) {
-    for (int k = 0; k < 3; ++k) lowest = std::min(lowest, plane.normal.dot(m.corner(t, k) - plane.origin));
+    for (int k = 0; k < 3; ++k)
+      lowest = std::min(lowest, plane.normal.dot(m.corner(t, k) - plane.origin));
   }
   return std::abs(lowest) <= c.tolerance;
 }

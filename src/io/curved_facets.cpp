@@ -31,6 +31,7 @@
 // mesh_deflection rises to h + e, so the contact broad phase and the interference check allow
 // for the faceting exactly as for a CAD surface meshed with that chord height. Cost: one pass
 // over the edges plus O(V) per fit and model, a few fits per group.
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -38,8 +39,6 @@
 #include <numeric>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "grasp/geom/mesh.h"
 #include "grasp/geom/surface.h"
@@ -407,8 +406,8 @@ std::optional<Fit> fit_sphere(const TriangleMesh& mesh, const MeshTopology& topo
 }
 
 // The first model (cylinder, cone, sphere) that passes the acceptance test, if any.
-std::optional<Fit> fit_group(const TriangleMesh& mesh, const MeshTopology& topology,
-                             const Group& g, const std::vector<int>& in_group, double tolerance) {
+std::optional<Fit> fit_group(const TriangleMesh& mesh, const MeshTopology& topology, const Group& g,
+                             const std::vector<int>& in_group, double tolerance) {
   if (static_cast<int>(g.faces.size()) < kMinFaces) return std::nullopt;
   const Normals nm = group_normals(mesh, g.triangles);
   if (nm.n.size() < 3) return std::nullopt;
@@ -552,8 +551,8 @@ int fit_curved_faces(Part& part, double tolerance) {
     std::vector<double> areas;
     for (const int f : faces) areas.push_back(face_area[f]);
     std::vector<double> sorted = areas;
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
-                     sorted.end());
+    std::nth_element(sorted.begin(),
+                     sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
     const double median = sorted[sorted.size() / 2];
     const auto largest = std::max_element(areas.begin(), areas.end()) - areas.begin();
     if (areas[largest] <= kLargeFace * median) continue;

@@ -72,8 +72,8 @@ Part cap(int segments) {
   std::vector<std::vector<int>> faces;
   for (int j = 0; j < n; ++j) {
     const int k = (j + 1) % n;
-    faces.push_back({j, k, n + k, n + j});                  // outer side
-    faces.push_back({j, 2 * n + j, 2 * n + k, k});          // bottom annulus
+    faces.push_back({j, k, n + k, n + j});                          // outer side
+    faces.push_back({j, 2 * n + j, 2 * n + k, k});                  // bottom annulus
     faces.push_back({2 * n + j, 3 * n + j, 3 * n + k, 2 * n + k});  // counterbore wall
   }
   // The top and the floor are fans about their centres, as meshers triangulate discs (a fan
@@ -90,9 +90,11 @@ Part cap(int segments) {
 }
 
 // Loads the parts from one binary STL file each, as a user's directory of meshes.
-Assembly load_stl_parts(const test::TempDir& dir, const std::vector<std::pair<std::string, Part>>& parts) {
+Assembly load_stl_parts(const test::TempDir& dir,
+                        const std::vector<std::pair<std::string, Part>>& parts) {
   std::filesystem::create_directory(dir.path() / "parts");
-  for (const auto& [name, part] : parts) (void)dir.file("parts/" + name + ".stl", binary_stl(part.mesh));
+  for (const auto& [name, part] : parts)
+    (void)dir.file("parts/" + name + ".stl", binary_stl(part.mesh));
   return load_assembly(dir.path() / "parts").assembly;
 }
 
@@ -243,7 +245,7 @@ TEST(FacetedFit, BallOnABoxWithAnEdgeDownIsAPointContact) {
   const double c = std::cos(kPi / 32), s = std::sin(kPi / 32);
   for (Vec3& v : ball.mesh.vertices) {
     const Vec3 z_turned(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z());  // half a sector
-    v = Vec3(z_turned.x(), -z_turned.z(), z_turned.y()) + Vec3(0, 0, down);   // poles to ±y
+    v = Vec3(z_turned.x(), -z_turned.z(), z_turned.y()) + Vec3(0, 0, down);    // poles to ±y
   }
   ball = test::as_mesh(std::move(ball));
   Part box = test::make_box("box", Vec3(-30, -30, -10), Vec3(30, 30, 0), /*analytic=*/false);
