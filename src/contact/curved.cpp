@@ -119,6 +119,30 @@ std::optional<std::pair<double, double>> vertical_interval(const Polygon2& tri, 
   return std::make_pair(lo, hi);
 }
 
+// The length tolerance for comparing the radii and positions of two faces: L plus the fit errors
+// of faces fitted to mesh facets (fit_curved_faces; 0 for exact faces).
+double fit_slack(const RuleContext& c, int face_a, int face_b) {
+  return c.tolerance + c.a.part->faces[face_a].fit_error + c.b.part->faces[face_b].fit_error;
+}
+
+// For a curved face fitted to mesh facets (from_facets): its facets lie inside the fitted
+// surface by up to the part's chord height, so a faceted shaft or ball may rest on a plane with a
+// facet while the fitted surface reaches below it. Given the axis' or centre's height `h` above
+// the plane and the fitted radius, true when h lies within that chord height below the radius
+// and the face's lowest vertex is on the plane (within L): the facets touch it.
+bool facets_touch_plane(const RuleContext& c, const PartFeatures& owner, int face,
+                        const PlanarSurface& plane, double h, double radius, double slack) {
+  if (!owner.part->faces[face].from_facets) return false;
+  if (h > radius || h < radius - owner.deflection - slack) return false;
+  double lowest = std::numeric_limits<double>::infinity();
+  const TriangleMesh& m = owner.part->mesh;
+  for (const int t : owner.part->faces[face].triangles) {
+    for (int k = 0; k < 3; ++k)
+      lowest = std::min(lowest, plane.normal.dot(m.corner(t, k) - plane.origin));
+  }
+  return std::abs(lowest) <= c.tolerance;
+}
+
 }  // namespace
 
 void cylindrical_contact(const RuleContext& c, int face_a, int face_b, const TrianglePairs& pairs,
@@ -127,11 +151,13 @@ void cylindrical_contact(const RuleContext& c, int face_a, int face_b, const Tri
   const auto* q = std::get_if<CylindricalSurface>(&c.b.part->faces[face_b].surface);
   if (p == nullptr || q == nullptr) return;
   if (p->convex == q->convex) return;  // a shaft in a hole only
-  if (std::abs(p->radius - q->radius) > c.tolerance) return;
+  // Radii and axes of faces fitted to mesh facets are known to within their fit errors.
+  const double fit = fit_slack(c, face_a, face_b);
+  if (std::abs(p->radius - q->radius) > fit) return;
   const AxisFrame f = frame_of(*p);
   if (f.axis.cross(q->axis.normalized()).norm() > c.angular_tolerance) return;
   const Vec3 d = q->axis_point - f.origin;
-  if ((d - d.dot(f.axis) * f.axis).norm() > c.tolerance) return;
+  if ((d - d.dot(f.axis) * f.axis).norm() > fit) return;
 
   const TriangleMesh& ma = c.a.part->mesh;
   const TriangleMesh& mb = c.b.part->mesh;
@@ -209,7 +235,14 @@ void cylinder_plane_contact(const RuleContext& c, int face_a, int face_b, bool a
   const Vec3 n = plane->normal;
   if (std::abs(f.axis.dot(n)) > std::sin(c.angular_tolerance)) return;
   const double h = n.dot(f.origin - plane->origin);
-  if (std::abs(h - f.radius) > c.tolerance) return;  // the shaft rests on the plane's outside
+  // The shaft rests on the plane's outside: its surface, or for a fitted face its facets. The
+  // line of contact is on the plane, at distance `reach` from the axis.
+  const double slack = fit_slack(c, face_a, face_b);
+  double reach = f.radius;
+  if (std::abs(h - f.radius) > slack) {
+    if (!facets_touch_plane(c, fc, face_c, *plane, h, f.radius, slack)) return;
+    reach = h;
+  }
 
   // The generator of the cylinder that touches the plane, and where the cylinder face has it.
   const Vec3 w = -n;
@@ -235,7 +268,7 @@ void cylinder_plane_contact(const RuleContext& c, int face_a, int face_b, bool a
     }
   }
   // Clip each piece of the generator against the planar face's triangles.
-  const Vec3 base = f.origin + f.radius * w;
+  const Vec3 base = f.origin + reach * w;
   const PlaneFrame frame(*plane);
   const TriangleMesh& mp = fp.part->mesh;
   for (const auto& [t0, t1] : merged) {
@@ -279,7 +312,11 @@ void sphere_plane_contact(const RuleContext& c, int face_a, int face_b, bool a_i
   if (sphere == nullptr || plane == nullptr || !sphere->convex) return;
   const Vec3 n = plane->normal;
   const double h = n.dot(sphere->center - plane->origin);
-  if (std::abs(h - sphere->radius) > c.tolerance) return;
+  const double radial_slack = fit_slack(c, face_a, face_b);
+  if (std::abs(h - sphere->radius) > radial_slack &&
+      !facets_touch_plane(c, fs, face_s, *plane, h, sphere->radius, radial_slack)) {
+    return;
+  }
   const Vec3 point = sphere->center - h * n;
   // The point must be on the planar face ...
   const PlaneFrame frame(*plane);
