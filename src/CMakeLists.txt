@@ -48,6 +48,7 @@ add_library(grasp_contact
   contact/planar.cpp
   contact/curved.cpp
   contact/revolution.cpp
+  contact/threads.cpp
   contact/polyhedral.cpp
   contact/constraints.cpp
   contact/interference.cpp

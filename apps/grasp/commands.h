@@ -37,6 +37,7 @@ struct ContactArgs {
   std::optional<double> tolerance;       // unset: the library's default
   std::optional<std::string> clearance;  // "auto", a length, or 0; unset: auto
   int threads = 0;                       // 0: one per hardware thread
+  bool no_thread_guess = false;          // --no-thread-guess
 };
 
 struct ContactsArgs {

@@ -66,7 +66,10 @@ int run_contacts(const ContactsArgs& args, const Console& console) {
     // still printed, but the user must know the blocking relations built on them are suspect.
     Progress progress(console);
     options.progress = [&progress](double f) { progress.update("interference", f); };
-    const std::vector<Interference> found = find_interferences(assembly, options);
+    for (const std::string& w : guessed_thread_warnings(assembly, graph))
+      console.warning(assembly.source + ": " + w);
+    const std::vector<Interference> found =
+        unexplained_interferences(assembly, graph, find_interferences(assembly, options));
     for (const Interference& i : found) {
       console.warning("parts '" + assembly.parts[i.a].name + "' and '" + assembly.parts[i.b].name +
                       "' interpenetrate by about " + short_number(i.depth) +

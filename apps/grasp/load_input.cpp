@@ -43,6 +43,9 @@ void add_contact_options(CLI::App& command, ContactArgs& args) {
                   "not depend on it")
       ->type_name("N")
       ->capture_default_str();
+  command.add_flag("--no-thread-guess", args.no_thread_guess,
+                   "Do not take a bolt drawn at its nominal diameter in a hole at the tap drill's "
+                   "as a cosmetic thread of that standard size (reported as interference then)");
 }
 
 ContactOptions contact_options(const ContactArgs& args) {
@@ -65,6 +68,7 @@ ContactOptions contact_options(const ContactArgs& args) {
     throw UsageError("--threads must be 0 (one per hardware thread) or more, got " +
                      std::to_string(args.threads));
   o.threads = args.threads;
+  o.guess_threads = !args.no_thread_guess;
   return o;
 }
 

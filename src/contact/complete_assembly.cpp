@@ -144,6 +144,14 @@ void parallel_for(int count, int threads, const Fn& fn) {
   for (std::thread& t : pool) t.join();
 }
 
+// The box of a face's triangles.
+Box3 face_box(const Part& part, int face) {
+  Box3 box;
+  for (int t : part.faces[static_cast<std::size_t>(face)].triangles)
+    for (int k = 0; k < 3; ++k) box.extend(part.mesh.corner(t, k));
+  return box;
+}
+
 std::vector<Contact> pair_contacts(const PartFeatures& fa, const PartFeatures& fb,
                                    const Assembly& assembly, const ContactOptions& options,
                                    double tolerance) {
@@ -152,14 +160,15 @@ std::vector<Contact> pair_contacts(const PartFeatures& fa, const PartFeatures& f
   for_each_overlapping_pair(fa.triangles, fb.triangles, margin,
                             [&](int i, int j) { pairs.emplace_back(i, j); });
   std::vector<Contact> contacts;
-  if (pairs.empty()) return contacts;
+  if (pairs.empty() && !options.guess_threads) return contacts;
   std::sort(pairs.begin(), pairs.end());
   std::map<std::pair<int, int>, TrianglePairs> by_faces;
   for (const auto& [ta, tb] : pairs) {
     const int a = fa.face_of_triangle[ta], b = fb.face_of_triangle[tb];
     if (a >= 0 && b >= 0) by_faces[{a, b}].emplace_back(ta, tb);
   }
-  const detail::RuleContext context{fa, fb, tolerance, options.angular_tolerance, assembly.threads};
+  const detail::RuleContext context{fa,        fb, tolerance, options.angular_tolerance,
+                                    assembly.threads, options.guess_threads};
   const Part& pa = *fa.part;
   const Part& pb = *fb.part;
   for (const auto& [faces, face_pairs] : by_faces) {
@@ -188,6 +197,28 @@ std::vector<Contact> pair_contacts(const PartFeatures& fa, const PartFeatures& f
     } else if (ta == SurfaceType::torus || tb == SurfaceType::torus ||
                (ta == SurfaceType::cone && tb == SurfaceType::cone)) {
       detail::coaxial_contact(context, faces.first, faces.second, contacts);
+    }
+  }
+  // Cosmetic threads: a bolt's cylinder and its hole's overlap radially by up to 0.65 × pitch,
+  // farther apart than the broad phase's margin wherever their facets' boxes are thin; every
+  // shaft–hole pair of cylinder faces whose boxes meet is a candidate.
+  if (options.guess_threads) {
+    for (std::size_t i = 0; i < pa.faces.size(); ++i) {
+      const auto* ci = std::get_if<CylindricalSurface>(&pa.faces[i].surface);
+      if (ci == nullptr) continue;
+      for (std::size_t j = 0; j < pb.faces.size(); ++j) {
+        const auto* cj = std::get_if<CylindricalSurface>(&pb.faces[j].surface);
+        if (cj == nullptr || ci->convex == cj->convex) continue;
+        if (by_faces.count({static_cast<int>(i), static_cast<int>(j)}) != 0) continue;
+        const double shaft = ci->convex ? ci->radius : cj->radius;
+        const double hole = ci->convex ? cj->radius : ci->radius;
+        if (shaft <= hole) continue;
+        if (!face_box(pa, static_cast<int>(i)).inflated(margin).overlaps(
+                face_box(pb, static_cast<int>(j))))
+          continue;
+        detail::cylindrical_contact(context, static_cast<int>(i), static_cast<int>(j), {},
+                                    contacts);
+      }
     }
   }
   if (options.polyhedral_contacts) detail::polyhedral_contacts(context, pairs, contacts);

@@ -1,6 +1,8 @@
 #include "grasp/contact/connection_graph.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <string>
 
 namespace grasp {
 
@@ -46,13 +48,36 @@ std::vector<int> unused_thread_declarations(const Assembly& assembly,
         // A threaded contact keeps the declared point moved radially onto its surface, within
         // the matching slack of the contact rule (2% of the radius, or the tolerance).
         if (c.type != ContactType::threaded || c.pitch != th.pitch || c.hand != th.hand) continue;
-        const double slack = std::max(graph.tolerance, 0.02 * c.radius);
+        const double slack = std::max(graph.tolerance, 0.02 * c.radius) + c.thread_overlap;
         used = used || (c.thread_point - th.point).norm() <= slack * (1.0 + 1e-9);
       }
     }
     if (!used) unused.push_back(static_cast<int>(k));
   }
   return unused;
+}
+
+std::vector<std::string> guessed_thread_warnings(const Assembly& assembly,
+                                                 const ConnectionGraph& graph) {
+  const auto num = [](double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", x);
+    return std::string(buf);
+  };
+  std::vector<std::string> out;
+  for (const Link& l : graph.links) {
+    for (const Contact& c : l.contacts) {
+      if (c.type != ContactType::threaded || !c.thread_guessed) continue;
+      const int shaft = c.a_is_shaft ? l.a : l.b, hole = c.a_is_shaft ? l.b : l.a;
+      out.push_back("'" + assembly.parts[static_cast<std::size_t>(shaft)].name + "' and '" +
+                    assembly.parts[static_cast<std::size_t>(hole)].name + "' overlap by " +
+                    num(c.thread_overlap) + " on a " + num(2.0 * c.radius) +
+                    " diameter cylinder: taken as a cosmetic " + std::string(c.thread_name) +
+                    " thread (pitch " + num(c.pitch) +
+                    ", right-hand; declare the thread to say otherwise, or --no-thread-guess)");
+    }
+  }
+  return out;
 }
 
 }  // namespace grasp

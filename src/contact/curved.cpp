@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "contact/detail/rules.h"
+#include "grasp/contact/threads.h"
 #include "grasp/geom/polygon2.h"
 
 namespace grasp::detail {
@@ -153,7 +154,15 @@ void cylindrical_contact(const RuleContext& c, int face_a, int face_b, const Tri
   if (p->convex == q->convex) return;  // a shaft in a hole only
   // Radii and axes of faces fitted to mesh facets are known to within their fit errors.
   const double fit = fit_slack(c, face_a, face_b);
-  if (std::abs(p->radius - q->radius) > fit) return;
+  const double shaft_r = p->convex ? p->radius : q->radius;
+  const double hole_r = p->convex ? q->radius : p->radius;
+  // A cosmetic thread: the bolt at its nominal diameter in a hole at the tap drill's.
+  std::optional<ThreadSize> cosmetic;
+  if (std::abs(p->radius - q->radius) > fit) {
+    if (!c.guess_threads || shaft_r <= hole_r) return;
+    cosmetic = cosmetic_thread(2.0 * shaft_r, shaft_r - hole_r, std::max(fit, 0.01 * shaft_r));
+    if (!cosmetic) return;
+  }
   const AxisFrame f = frame_of(*p);
   if (f.axis.cross(q->axis.normalized()).norm() > c.angular_tolerance) return;
   const Vec3 d = q->axis_point - f.origin;
@@ -161,11 +170,18 @@ void cylindrical_contact(const RuleContext& c, int face_a, int face_b, const Tri
 
   const TriangleMesh& ma = c.a.part->mesh;
   const TriangleMesh& mb = c.b.part->mesh;
+  // The broad phase pairs triangles within the tolerance; the two cylinders of a cosmetic thread
+  // are a radial overlap apart, so their common surface needs every triangle pair of the faces.
+  TrianglePairs all;
+  if (cosmetic) {
+    for (int ta : c.a.part->faces[face_a].triangles)
+      for (int tb : c.b.part->faces[face_b].triangles) all.emplace_back(ta, tb);
+  }
   const double circumference = kTwoPi * f.radius;
   double area = 0.0;
   double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo;
   std::vector<AngularRange> arcs;
-  for (const auto& [ta, tb] : pairs) {
+  for (const auto& [ta, tb] : cosmetic ? all : pairs) {
     const Polygon2 pa = f.unroll(ma, ta);
     const Polygon2 pb = f.unroll(mb, tb);
     for (double shift : {0.0, circumference, -circumference}) {
@@ -203,20 +219,33 @@ void cylindrical_contact(const RuleContext& c, int face_a, int face_b, const Tri
   contact.points = {f.origin + t_lo * f.axis, f.origin + t_hi * f.axis};
   contact.arcs = merged;
   contact.area = area;
+  if (cosmetic) {
+    contact.radius = shaft_r;
+    contact.type = ContactType::threaded;
+    contact.pitch = cosmetic->pitch;
+    contact.hand = Hand::right;
+    contact.thread_overlap = shaft_r - hole_r;
+    contact.thread_guessed = true;
+    contact.thread_name = cosmetic->name;
+    contact.thread_point = f.origin + 0.5 * (t_lo + t_hi) * f.axis + shaft_r * f.e1;
+  }
   // Threaded when a declaration lies on the common surface (thesis App. A.2 "Threaded"); the
-  // declared point is user input, so it is matched within 2% of the radius.
-  const double slack = std::max(c.tolerance, 0.02 * f.radius);
+  // declared point is user input, so it is matched within 2% of the radius (of either cylinder
+  // of a cosmetic thread). A declaration wins over a guessed size.
+  const double slack = std::max(c.tolerance, 0.02 * f.radius) + (shaft_r - hole_r);
   for (const ThreadDeclaration& th : c.threads) {
     const double t = f.axial(th.point);
     const Vec3 foot = f.origin + t * f.axis;
     const Vec3 radial = th.point - foot;
-    if (std::abs(radial.norm() - f.radius) > slack) continue;
+    if (std::abs(radial.norm() - contact.radius) > slack) continue;
     if (t < t_lo - slack || t > t_hi + slack) continue;
     contact.type = ContactType::threaded;
     contact.pitch = th.pitch;
     contact.hand = th.hand;
+    contact.thread_guessed = false;
+    contact.thread_name = {};
     const Vec3 w = radial.norm() > 0.0 ? Vec3(radial.normalized()) : f.e1;
-    contact.thread_point = foot + f.radius * w;
+    contact.thread_point = foot + contact.radius * w;
     break;
   }
   out.push_back(std::move(contact));

@@ -329,4 +329,20 @@ void record_interferences(ConnectionGraph& graph, const std::vector<Interference
   }
 }
 
+std::vector<Interference> unexplained_interferences(const Assembly& assembly,
+                                                    const ConnectionGraph& graph,
+                                                    std::vector<Interference> found) {
+  std::erase_if(found, [&](const Interference& i) {
+    const Link* l = graph.find(i.a, i.b);
+    if (l == nullptr) return false;
+    double overlap = 0.0;
+    for (const Contact& c : l->contacts) overlap = std::max(overlap, c.thread_overlap);
+    if (overlap <= 0.0) return false;
+    const double margin = graph.tolerance + assembly.parts[static_cast<std::size_t>(i.a)].mesh_deflection +
+                          assembly.parts[static_cast<std::size_t>(i.b)].mesh_deflection;
+    return i.depth <= 1.25 * overlap + margin;
+  });
+  return found;
+}
+
 }  // namespace grasp

@@ -161,8 +161,10 @@ AssemblyAnalysis analyse_assembly(const Assembly& assembly, const AnalysisOption
                           " at " + point +
                           " lies on no cylindrical contact between two parts; it is ignored");
   }
+  for (std::string& w : guessed_thread_warnings(assembly, an.graph))
+    an.warnings.push_back(assembly.source + ": " + std::move(w));
   co.progress = phase("interference");
-  an.interferences = find_interferences(assembly, co);
+  an.interferences = unexplained_interferences(assembly, an.graph, find_interferences(assembly, co));
   an.seconds = seconds_since(t0);
   if (an.interferences.empty()) return an;
   std::string list;

@@ -72,12 +72,14 @@ double PlanningContext::tolerance() const {
 
 Sweeper& PlanningContext::sweeper() {
   if (!sweeper_) {
-    // Reported interferences planned anyway are contact regions in the sweeps.
+    // Reported interferences planned anyway, and the radial overlap of cosmetic threads, are
+    // contact regions in the sweeps.
     SweepOptions so;
     so.tolerance = tolerance();
     for (const Link& l : graph_->links)
       for (const Contact& c : l.contacts)
         if (c.type == ContactType::interference) so.overlaps.push_back({l.a, l.b, c.depth});
+        else if (c.thread_overlap > 0.0) so.overlaps.push_back({l.a, l.b, c.thread_overlap});
     sweeper_ = std::make_unique<Sweeper>(assembly(), so);
   }
   return *sweeper_;

@@ -61,6 +61,37 @@ bool boxes_may_meet(const Box3& a, const Box3& b0, const Motion& m, double tol) 
   return (bc - b_s * u).norm() - b_radius <= radius;
 }
 
+// The mesh moved inwards by `delta`: each vertex along its angle-weighted normal, far enough
+// that every face at it moves in by at least delta (at a 90° edge both faces move by delta
+// exactly; the push is capped at twice delta for sharper corners).
+TriangleMesh eroded(const TriangleMesh& mesh, double delta) {
+  const std::size_t n = mesh.vertices.size();
+  std::vector<Vec3> sum(n, Vec3::Zero());
+  for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
+    const Vec3 nt = mesh.normal(t);
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 e1 = mesh.corner(t, (k + 1) % 3) - mesh.corner(t, k);
+      const Vec3 e2 = mesh.corner(t, (k + 2) % 3) - mesh.corner(t, k);
+      const double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2));
+      sum[static_cast<std::size_t>(mesh.triangles[t][k])] += angle * nt;
+    }
+  }
+  std::vector<double> least(n, 1.0);
+  for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
+    const Vec3 nt = mesh.normal(t);
+    for (int k = 0; k < 3; ++k) {
+      const auto v = static_cast<std::size_t>(mesh.triangles[t][k]);
+      if (sum[v].norm() > 0.0) least[v] = std::min(least[v], sum[v].normalized().dot(nt));
+    }
+  }
+  TriangleMesh out = mesh;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (!(sum[v].norm() > 0.0)) continue;
+    out.vertices[v] -= sum[v].normalized() * (delta / std::max(0.5, least[v]));
+  }
+  return out;
+}
+
 }  // namespace
 
 Sweeper::Sweeper(const Assembly& assembly, const SweepOptions& options)
@@ -82,9 +113,15 @@ Sweeper::Sweeper(const Assembly& assembly, const SweepOptions& options)
 }
 
 double Sweeper::pair_tolerance(int i, int j) const {
-  double tol = tolerance_ + assembly_->parts[i].mesh_deflection + assembly_->parts[j].mesh_deflection;
-  if (auto it = overlap_depth_.find(std::minmax(i, j)); it != overlap_depth_.end()) tol += it->second;
-  return tol;
+  return tolerance_ + assembly_->parts[i].mesh_deflection + assembly_->parts[j].mesh_deflection;
+}
+
+const TriangleMesh& Sweeper::moving_mesh(int moving, int still) {
+  const auto it = overlap_depth_.find(std::minmax(moving, still));
+  if (it == overlap_depth_.end()) return assembly_->parts[moving].mesh;
+  auto [e, fresh] = eroded_.try_emplace({moving, still});
+  if (fresh) e->second = eroded(assembly_->parts[moving].mesh, it->second);
+  return e->second;
 }
 
 bool Sweeper::blocks(int moving, int still, const Motion& motion) {
@@ -95,7 +132,6 @@ bool Sweeper::blocks(int moving, int still, const Motion& motion) {
   if (!motion.sweepable())
     throw Error(assembly_->source,
                 "sweep: a " + std::string(to_string(motion.type)) + " motion cannot be swept");
-  const Part& a = assembly_->parts[moving];
   const Part& b = assembly_->parts[still];
   const double tol = pair_tolerance(moving, still);
   // A little more than the tolerance, so that round-off in the box test never culls a pair the
@@ -113,10 +149,11 @@ bool Sweeper::blocks(int moving, int still, const Motion& motion) {
   ++stats_.misses;
   // A twist's axis is its direction of advance (canonical form), so only "advancing or not"
   // reaches the closure test.
+  const TriangleMesh& am = moving_mesh(moving, still);
   const bool blocked =
       motion.type == MotionType::translation
-          ? sweep_detail::translation_blocks(a.mesh, b.mesh, motion.direction, tol)
-          : sweep_detail::twist_blocks(a.mesh, b.mesh, motion.axis_point, motion.axis,
+          ? sweep_detail::translation_blocks(am, b.mesh, motion.direction, tol)
+          : sweep_detail::twist_blocks(am, b.mesh, motion.axis_point, motion.axis,
                                        motion.type == MotionType::twist ? 1.0 : 0.0, tol);
   previous_sweeps_.emplace(std::move(k), blocked);
   return blocked;
@@ -158,17 +195,22 @@ std::optional<Motion> Sweeper::rotation_exit(const PartSet& moving, const PartSe
     Pose turn;
     turn.rotation = Eigen::AngleAxisd(theta, motion.axis).toRotationMatrix();
     turn.translation = motion.axis_point - turn.rotation * motion.axis_point;
-    std::vector<TriangleMesh> turned;
+    // Per moving part and still part: a part overlapping that still part turns eroded.
+    std::vector<std::vector<TriangleMesh>> turned;
     for (int i : moving_parts) {
-      turned.push_back(assembly_->parts[i].mesh);
-      turned.back().transform(turn);
+      turned.emplace_back();
+      for (int j : still_parts) {
+        turned.back().push_back(moving_mesh(i, j));
+        turned.back().back().transform(turn);
+      }
     }
     for (const Vec3& e : exits) {
       bool blocked = false;
       for (std::size_t a = 0; a < moving_parts.size() && !blocked; ++a) {
-        for (int j : still_parts) {
+        for (std::size_t k = 0; k < still_parts.size(); ++k) {
+          const int j = still_parts[k];
           ++stats_.uncached;
-          if (sweep_detail::translation_blocks(turned[a], assembly_->parts[j].mesh, e,
+          if (sweep_detail::translation_blocks(turned[a][k], assembly_->parts[j].mesh, e,
                                                pair_tolerance(moving_parts[a], j))) {
             blocked = true;
             break;

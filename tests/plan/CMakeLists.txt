@@ -12,5 +12,6 @@ grasp_test(grasp_plan_tests
   clearance_plan_test.cpp
   interference_plan_test.cpp
   bearing_test.cpp
+  cosmetic_thread_test.cpp
 )
 target_link_libraries(grasp_plan_tests PRIVATE grasp::plan)

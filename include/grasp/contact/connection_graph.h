@@ -64,6 +64,13 @@ struct Contact {
   double pitch = 0.0;
   Hand hand = Hand::right;
   Vec3 thread_point = Vec3::Zero();  // threaded: the declared point, moved onto the surface
+  // threaded, a cosmetic thread (the bolt drawn at its nominal diameter, the hole at the tap
+  // drill's): the radial overlap of the two cylinders, which the sweeps take as a contact region
+  // and the interference check forgives; `radius` is the bolt's. `thread_guessed`: the pitch and
+  // hand come from the standard size `thread_name` (contact/threads.h), not a declaration.
+  double thread_overlap = 0.0;
+  bool thread_guessed = false;
+  std::string_view thread_name;
   // cylindrical, threaded: angular extent of the common surface about `axis`, measured from
   // `ref`; empty when it goes all the way round.
   Vec3 ref = Vec3::Zero();
@@ -139,6 +146,10 @@ struct ContactOptions {
   // - positive: every pair of parts without a contact whose surfaces come within this length.
   // - 0: none (the thesis' connection graph).
   double clearance = -1.0;
+  // Cosmetic threads (docs/contacts.md): a shaft overlapping a coaxial hole radially by 0.4–0.65
+  // of the pitch of a standard thread of the shaft's diameter is a threaded contact of that
+  // thread (right-hand, unless a declaration says otherwise). Off: --no-thread-guess.
+  bool guess_threads = true;
   // Worker threads for the pairwise tests (0: hardware concurrency). Results do not depend on it.
   int threads = 1;
   // Called now and then with the fraction of candidate part pairs done.
@@ -163,5 +174,12 @@ inline constexpr double kDefaultClearanceFraction = 0.05;
 // a misplaced point or a missing hole (the CLI warns).
 [[nodiscard]] std::vector<int> unused_thread_declarations(const Assembly& assembly,
                                                           const ConnectionGraph& graph);
+
+// One warning per cosmetic thread whose size was guessed (Contact::thread_guessed), naming the
+// pair, the overlap and the assumed thread: "'bolt 1' and 'plate' overlap by 0.5 on a 6
+// diameter cylinder: taken as a cosmetic M6 thread (pitch 1, right-hand; declare the thread to
+// say otherwise, or --no-thread-guess)".
+[[nodiscard]] std::vector<std::string> guessed_thread_warnings(const Assembly& assembly,
+                                                               const ConnectionGraph& graph);
 
 }  // namespace grasp

@@ -34,4 +34,12 @@ struct Interference {
 // parts that overlap are as connected as parts that touch. Links stay sorted by (a, b).
 void record_interferences(ConnectionGraph& graph, const std::vector<Interference>& found);
 
+// The interferences not explained by a cosmetic thread of the graph (Contact::thread_overlap):
+// a bolt drawn at its nominal diameter in a tap-drill hole overlaps it by about half the pitch,
+// which is not an error; a pair that overlaps deeper than its thread (by more than the
+// tolerance, both mesh deflections and a quarter of the thread's overlap for the depth
+// estimate) stays.
+[[nodiscard]] std::vector<Interference> unexplained_interferences(
+    const Assembly& assembly, const ConnectionGraph& graph, std::vector<Interference> found);
+
 }  // namespace grasp

@@ -52,10 +52,11 @@ struct SweepOptions {
   // bounding-box diagonal). A pair of parts uses L + both parts' mesh_deflection, so a faceted
   // shaft slides out of a faceted hole of the same radius.
   double tolerance = 0.0;
-  // Overlapping pairs: their overlap is a contact region, as a contact is within the tolerance,
-  // so the pair's tolerance grows by the depth. Collisions no deeper than that (the overlap the
-  // pair starts in, and its slivers as it slides out) are not blocking; a motion that drives
-  // the pair deeper into each other still is (docs/tolerances.md, "Interference").
+  // Overlapping pairs: their overlap is a contact region. When one part of such a pair moves
+  // against the other, it is swept eroded by the depth (each face moved inwards by it), so the
+  // overlap it starts in is gone and only a motion that drives it deeper into the other part
+  // collides (docs/tolerances.md, "Interference planned anyway"). The still part and every other
+  // pair are swept as they are.
   std::vector<SweepOverlap> overlaps;
 };
 
@@ -98,7 +99,7 @@ class Sweeper {
 
   [[nodiscard]] const SweepCacheStats& stats() const { return stats_; }
   [[nodiscard]] double tolerance() const { return tolerance_; }
-  // The tolerance of one part pair: L, both mesh deflections, and any overlap's depth.
+  // The tolerance of one part pair: L and both mesh deflections.
   [[nodiscard]] double pair_tolerance(int i, int j) const;
   void clear_cache();
 
@@ -107,6 +108,9 @@ class Sweeper {
   double tolerance_;
   std::vector<Box3> boxes_;  // per part
   std::map<std::pair<int, int>, double> overlap_depth_;  // (a < b) → depth
+  std::map<std::pair<int, int>, TriangleMesh> eroded_;   // (moving, still) → moving's mesh
+  // The mesh part `moving` is swept with against `still`: eroded when they overlap.
+  [[nodiscard]] const TriangleMesh& moving_mesh(int moving, int still);
   SweepCacheStats stats_;
   std::map<std::tuple<int, int, Motion>, bool> previous_sweeps_;
 };

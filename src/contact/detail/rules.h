@@ -18,6 +18,7 @@ struct RuleContext {
   double tolerance;          // length
   double angular_tolerance;  // radians
   const std::vector<ThreadDeclaration>& threads;
+  bool guess_threads = true;  // ContactOptions::guess_threads
 };
 
 using TrianglePairs = std::vector<std::pair<int, int>>;  // (triangle of A, triangle of B)
