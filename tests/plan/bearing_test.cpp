@@ -10,11 +10,21 @@
 
 #include <string>
 
+#include "grasp/contact/connection_graph.h"
 #include "grasp/io/load.h"
 #include "grasp/plan/planner.h"
 
 namespace grasp {
 namespace {
+
+// Sanitizer and unoptimised builds run the interference check on the balls' fine meshes some
+// hundred times slower: there the links come from the contacts alone and the STEP twins are
+// left to Release (tests/io/step_export_test.cpp compares their links in every build).
+#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
+constexpr bool kReduced = true;
+#else
+constexpr bool kReduced = false;
+#endif
 
 Assembly bearing(const std::string& file) {
   return load_assembly(std::string(GRASP_DATA_DIR) + "/assemblies/" + file).assembly;
@@ -25,8 +35,13 @@ void expect_links(const std::string& file, std::size_t outer_points) {
   const Assembly a = bearing(file);
   ASSERT_EQ(a.parts.size(), 10u);
   const int inner = a.find_part("inner ring"), outer = a.find_part("outer ring");
-  const AssemblyAnalysis an = analyse_assembly(a, {});
-  EXPECT_TRUE(an.interferences.empty());
+  AssemblyAnalysis an;
+  if (kReduced) {
+    an.graph = complete_assembly(a);
+  } else {
+    an = analyse_assembly(a, {});
+    EXPECT_TRUE(an.interferences.empty());
+  }
   EXPECT_EQ(an.graph.links.size(), 16u);
   for (int b = 0; b < 10; ++b) {
     if (b == inner || b == outer) continue;
@@ -46,8 +61,11 @@ void expect_links(const std::string& file, std::size_t outer_points) {
 }
 
 TEST(Bearing, LinksAreEveryBallWithBothRings) {
-  for (const char* f : {"bearing.grasp.json", "bearing.step"}) expect_links(f, 7);
-  for (const char* f : {"bearing-angular.grasp.json", "bearing-angular.step"}) expect_links(f, 4);
+  expect_links("bearing.grasp.json", 7);
+  expect_links("bearing-angular.grasp.json", 4);
+  if (kReduced) return;
+  expect_links("bearing.step", 7);
+  expect_links("bearing-angular.step", 4);
 }
 
 // Deep groove: each ball is held along the axis by both grooves and radially between the rings,
@@ -55,10 +73,11 @@ TEST(Bearing, LinksAreEveryBallWithBothRings) {
 TEST(Bearing, DeepGrooveCannotBeTakenApartByTranslations) {
   for (const char* f : {"bearing.grasp.json", "bearing.step"}) {
     SCOPED_TRACE(f);
+    if (kReduced && std::string(f).ends_with(".step")) continue;
     const Assembly a = bearing(f);
     PlanRequest rq;
     rq.graph = GraphMode::one;
-    const PlanResult r = plan(a, analyse_assembly(a, {}).graph, rq);
+    const PlanResult r = plan(a, complete_assembly(a), rq);
     EXPECT_EQ(r.status, ExpandStatus::no_sequence);
     EXPECT_TRUE(r.sequence.empty());
     EXPECT_NE(r.reason.find("locally fixed"), std::string::npos) << r.reason;
@@ -71,7 +90,7 @@ TEST(Bearing, DeepGrooveCannotBeTakenApartByTranslations) {
 TEST(Bearing, AngularContactComesApartOuterRingFirst) {
   const Assembly a = bearing("bearing-angular.grasp.json");
   const int outer = a.find_part("outer ring");
-  const PlanResult r = plan(a, analyse_assembly(a, {}).graph, PlanRequest{});
+  const PlanResult r = plan(a, complete_assembly(a), PlanRequest{});
   ASSERT_EQ(r.status, ExpandStatus::complete) << r.reason;
   EXPECT_EQ(r.graph.tree_count_string(), "40320");
   ASSERT_EQ(r.sequence.size(), 9u);
