@@ -26,23 +26,10 @@
 namespace grasp {
 namespace {
 
+using test::binary_stl;
+
 constexpr double kPi = std::numbers::pi;
 
-// Binary STL of the mesh: float coordinates, zero normals (readers recompute them).
-std::string binary_stl(const TriangleMesh& mesh) {
-  std::string bytes(80, ' ');
-  auto put_u32 = [&](std::uint32_t x) { bytes.append(reinterpret_cast<const char*>(&x), 4); };
-  auto put_f = [&](float x) { bytes.append(reinterpret_cast<const char*>(&x), 4); };
-  put_u32(static_cast<std::uint32_t>(mesh.triangles.size()));
-  for (const auto& t : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) put_f(0.0f);
-    for (const int v : t) {
-      for (int k = 0; k < 3; ++k) put_f(static_cast<float>(mesh.vertices[v][k]));
-    }
-    bytes.append(2, '\0');
-  }
-  return bytes;
-}
 
 Part tube(double r_in, double r_out, double z0, double height, int segments) {
   test::TubeSpec s;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "grasp/contact/connection_graph.h"
+#include "support/solids.h"
 #include "grasp/contact/interference.h"
 #include "grasp/io/load.h"
 #include "grasp/plan/planner.h"
@@ -20,20 +21,8 @@
 namespace grasp {
 namespace {
 
-std::string binary_stl(const TriangleMesh& mesh) {
-  std::string bytes(80, ' ');
-  auto put_u32 = [&](std::uint32_t x) { bytes.append(reinterpret_cast<const char*>(&x), 4); };
-  auto put_f = [&](float x) { bytes.append(reinterpret_cast<const char*>(&x), 4); };
-  put_u32(static_cast<std::uint32_t>(mesh.triangles.size()));
-  for (const auto& t : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) put_f(0.0f);
-    for (const int v : t) {
-      for (int k = 0; k < 3; ++k) put_f(static_cast<float>(mesh.vertices[v][k]));
-    }
-    bytes.append(2, '\0');
-  }
-  return bytes;
-}
+using test::binary_stl;
+
 
 // Per link (by part names), the sorted contact types.
 std::map<std::pair<std::string, std::string>, std::vector<std::string>> links_by_name(

@@ -1,3 +1,4 @@
+#include <cstdint>
 #include "support/solids.h"
 
 #include <algorithm>
@@ -306,6 +307,21 @@ Part faceted_tube(const std::string& name, double r_in, double r_out, double z0,
   Part p = make_tube(name, spec);
   p.mesh_deflection = chord_sag(std::max(r_in, r_out), segments);
   return p;
+}
+
+std::string binary_stl(const TriangleMesh& mesh) {
+  std::string bytes(80, ' ');
+  auto put_u32 = [&](std::uint32_t x) { bytes.append(reinterpret_cast<const char*>(&x), 4); };
+  auto put_f = [&](float x) { bytes.append(reinterpret_cast<const char*>(&x), 4); };
+  put_u32(static_cast<std::uint32_t>(mesh.triangles.size()));
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) put_f(0.0f);
+    for (const int v : t) {
+      for (int k = 0; k < 3; ++k) put_f(static_cast<float>(mesh.vertices[v][k]));
+    }
+    bytes.append(2, '\0');
+  }
+  return bytes;
 }
 
 }  // namespace grasp::test

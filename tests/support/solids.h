@@ -51,4 +51,8 @@ Part as_mesh(Part part, double tolerance = 1e-9);
 
 Assembly make_assembly(std::vector<Part> parts);
 
+// The mesh as a binary STL file's bytes: float coordinates, zero normals (readers recompute
+// them), as exporters of faceted CAD write it.
+[[nodiscard]] std::string binary_stl(const TriangleMesh& mesh);
+
 }  // namespace grasp::test
