@@ -178,29 +178,21 @@ double distance_to_triangle(const TriangleMesh& m, int i, const Vec3& p) {
   }
 }
 
-double distance_to_mesh(const TriangleMesh& m, const Vec3& p) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-    best = std::min(best, distance_to_triangle(m, static_cast<int>(t), p));
-  }
-  return best;
-}
-
-// Distance from p to the mesh if it is more than `at_least`, else a value ≤ at_least.
+// Distance from p to the part's surface if it is more than `at_least`, else a value ≤ at_least.
+// Points on or near the surface (most samples of touching parts) are settled by the triangles
+// within reach; the others by a best-first search of the triangle BVH. (A brute force over every
+// triangle there made the contacts of a 12-ball bearing 4× slower than its loading: the balls'
+// samples lie far from the races' surfaces but inside their boxes.)
 double distance_beyond(const detail::PartFeatures& f, const Vec3& p, double at_least) {
-  bool near = false;
+  double best = std::numeric_limits<double>::infinity();
   Box3 box;
   box.extend(p);
-  f.triangles.query(box.inflated(at_least), [&](int) { near = true; });
-  if (near) {
-    // Some triangle box is within reach: measure those exactly.
-    double best = std::numeric_limits<double>::infinity();
-    f.triangles.query(box.inflated(at_least), [&](int t) {
-      best = std::min(best, distance_to_triangle(f.part->mesh, t, p));
-    });
-    if (best <= at_least) return best;
-  }
-  return distance_to_mesh(f.part->mesh, p);
+  f.triangles.query(box.inflated(at_least), [&](int t) {
+    best = std::min(best, distance_to_triangle(f.part->mesh, t, p));
+  });
+  if (best <= at_least) return best;
+  return f.triangles.nearest(
+      p, [&](int t) { return distance_to_triangle(f.part->mesh, t, p); }, best);
 }
 
 // Deepest sample of x's surface inside y (0 when none is deeper than the threshold).

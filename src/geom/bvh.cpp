@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <queue>
 #include <utility>
 
 namespace grasp {
@@ -100,6 +101,42 @@ void Bvh::query_ray(const Vec3& origin, const Vec3& direction,
       stack.push_back(node.left);
     }
   }
+}
+
+namespace {
+// Distance from p to the box (0 inside it).
+double box_distance(const Box3& b, const Vec3& p) {
+  const Vec3 below = (b.lo - p).cwiseMax(0.0);
+  const Vec3 above = (p - b.hi).cwiseMax(0.0);
+  return (below + above).norm();
+}
+}  // namespace
+
+double Bvh::nearest(const Vec3& p, const std::function<double(int)>& dist, double upper) const {
+  double best = upper;
+  if (nodes_.empty()) return best;
+  // Best-first: a min-heap of (box distance, node).
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  open.emplace(box_distance(nodes_[0].box, p), 0);
+  while (!open.empty()) {
+    const auto [d, index] = open.top();
+    open.pop();
+    if (d >= best) break;  // every other open node is at least as far
+    const Node& node = nodes_[index];
+    if (node.left < 0) {
+      for (int i = node.first; i < node.first + node.count; ++i) {
+        const int b = order_[i];
+        if (box_distance(boxes_[b], p) < best) best = std::min(best, dist(b));
+      }
+    } else {
+      for (const int child : {node.left, node.right}) {
+        const double dc = box_distance(nodes_[child].box, p);
+        if (dc < best) open.emplace(dc, child);
+      }
+    }
+  }
+  return best;
 }
 
 void for_each_overlapping_pair(const Bvh& a, const Bvh& b, double margin,

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 #include <set>
 
@@ -44,6 +45,32 @@ TEST(Bvh, PairsMatchBruteForce) {
     }
   }
   EXPECT_EQ(got, want);
+}
+
+// The nearest query against a brute-force minimum over every box: the distance to a box's
+// centre point is a function that is never below the box's own distance, as nearest() requires.
+TEST(Bvh, NearestMatchesBruteForce) {
+  const auto boxes = random_boxes(5, 400);
+  const Bvh tree(boxes);
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> u(-5.0, 15.0);
+  for (int k = 0; k < 100; ++k) {
+    const Vec3 p(u(rng), u(rng), u(rng));
+    auto dist = [&](int i) { return (boxes[i].center() - p).norm(); };
+    double want = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 400; ++i) want = std::min(want, dist(i));
+    int calls = 0;
+    const double got = tree.nearest(p, [&](int i) {
+      ++calls;
+      return dist(i);
+    });
+    EXPECT_EQ(got, want);
+    EXPECT_LT(calls, 400);  // it prunes
+    // An upper bound below the answer: nothing closer exists, so the bound comes back.
+    EXPECT_EQ(tree.nearest(p, dist, 0.5 * want), 0.5 * want);
+  }
+  EXPECT_EQ(Bvh().nearest(Vec3::Zero(), [](int) { return 0.0; }),
+            std::numeric_limits<double>::infinity());
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "grasp/geom/types.h"
@@ -27,6 +28,12 @@ class Bvh {
   // Calls visit(i) for every box whose segment-box slab test passes for the ray o + s d, s ≥ 0.
   void query_ray(const Vec3& origin, const Vec3& direction,
                  const std::function<void(int)>& visit) const;
+  // The smallest dist(i) over all boxes, or `upper` when none is smaller. dist(i) must never be
+  // below the distance from p to box(i) (a point-to-triangle distance for triangle boxes, say):
+  // nodes are opened nearest first and skipped once their box is no nearer than the best found,
+  // so a query near the surface costs O(log n) evaluations instead of n.
+  [[nodiscard]] double nearest(const Vec3& p, const std::function<double(int)>& dist,
+                               double upper = std::numeric_limits<double>::infinity()) const;
 
  private:
   struct Node {
