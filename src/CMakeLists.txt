@@ -17,6 +17,7 @@ add_library(grasp_model
   model/part_set.cpp
   model/twist.cpp
   model/motion.cpp
+  model/tolerances.cpp
 )
 target_link_libraries(grasp_model PUBLIC grasp::geom PRIVATE grasp_warnings)
 add_library(grasp::model ALIAS grasp_model)

@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "grasp/contact/symmetry.h"
+#include "grasp/model/tolerances.h"
 #include "grasp/geom/surface.h"
 
 namespace grasp::cli {
@@ -89,7 +90,7 @@ int run_info(const InfoArgs& args, const Console& console) {
     out << "    box " << box_text(p.mesh.bounding_box(), scale);
     if (p.from_cad) out << "; exact surfaces, mesh within " << fmt(p.mesh_deflection, scale);
     out << '\n';
-    const PartSymmetry sym = part_symmetry(p, 1e-6 * box.diagonal());
+    const PartSymmetry sym = part_symmetry(p, default_length_tolerance(a));
     if (sym.kind == PartSymmetry::Kind::axis) {
       out << "    symmetric about the axis " << fmt(sym.axis, 1.0) << " through "
           << fmt(sym.point, scale) << '\n';

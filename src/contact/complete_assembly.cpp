@@ -333,15 +333,14 @@ void add_clearance_links(const Assembly& assembly, const std::vector<detail::Par
 }  // namespace
 
 double resolve_tolerance(const Assembly& assembly, const ContactOptions& options) {
-  if (options.tolerance > 0.0) return options.tolerance;
-  const double diagonal = assembly.bounding_box().diagonal();
-  return diagonal > 0.0 ? 1e-6 * diagonal : 1e-9;
+  return resolve_tolerances(assembly, options.tolerance, options.angular_tolerance).length;
 }
 
 ConnectionGraph complete_assembly(const Assembly& assembly, const ContactOptions& options) {
   ConnectionGraph graph;
   graph.part_count = static_cast<int>(assembly.parts.size());
   graph.tolerance = resolve_tolerance(assembly, options);
+  graph.angular_tolerance = options.angular_tolerance;
   const double tol = graph.tolerance;
   const int n = graph.part_count;
   const int threads = options.threads > 0

@@ -47,6 +47,8 @@ PlanningContext::PlanningContext(const ConnectionGraph& graph, PlanRequest reque
     : graph_(&graph), request_(std::move(request)), cones_(std::make_unique<ConeCache>()) {
   if (graph.part_count < 0) throw Error("plan: a connection graph with a negative part count");
   freedom_ = request_.freedom;
+  // The graph's angular tolerance, the one its contacts were found with (docs/tolerances.md).
+  freedom_.angular_tolerance = graph.angular_tolerance;
   freedom_.cache = cones_.get();
   const int n = graph.part_count;
   neighbours_.assign(static_cast<std::size_t>(n), PartSet(n));

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "grasp/model/error.h"
+#include "grasp/model/tolerances.h"
 #include "sweep/detail/part_sweep.h"
 
 namespace grasp {
@@ -96,8 +97,7 @@ TriangleMesh eroded(const TriangleMesh& mesh, double delta) {
 
 Sweeper::Sweeper(const Assembly& assembly, const SweepOptions& options)
     : assembly_(&assembly),
-      tolerance_(options.tolerance > 0.0 ? options.tolerance
-                                         : 1e-6 * assembly.bounding_box().diagonal()) {
+      tolerance_(options.tolerance > 0.0 ? options.tolerance : default_length_tolerance(assembly)) {
   if (options.tolerance < 0.0 || !std::isfinite(options.tolerance))
     throw Error(assembly.source, "sweep: negative or non-finite tolerance");
   for (const Part& p : assembly.parts) boxes_.push_back(p.mesh.bounding_box());

@@ -13,5 +13,6 @@ grasp_test(grasp_plan_tests
   interference_plan_test.cpp
   bearing_test.cpp
   cosmetic_thread_test.cpp
+  tolerances_test.cpp
 )
 target_link_libraries(grasp_plan_tests PRIVATE grasp::plan)

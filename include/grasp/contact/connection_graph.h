@@ -20,6 +20,7 @@
 #include "grasp/geom/surface.h"
 #include "grasp/geom/types.h"
 #include "grasp/model/assembly.h"
+#include "grasp/model/tolerances.h"
 
 namespace grasp {
 
@@ -110,6 +111,8 @@ struct Link {
 struct ConnectionGraph {
   int part_count = 0;
   double tolerance = 0.0;   // the length tolerance the graph was built with
+  double angular_tolerance = kAngularTolerance;  // and its angular tolerance (radians)
+  [[nodiscard]] Tolerances tolerances() const { return {tolerance, angular_tolerance}; }
   std::vector<Link> links;  // sorted by (a, b)
 
   // The link between parts i and j (either order), or nullptr.
@@ -133,7 +136,7 @@ struct ContactOptions {
   // where a curved exact surface is compared through its mesh.
   double tolerance = 0.0;
   // Largest angle (radians) between two normals or axes that are taken as parallel.
-  double angular_tolerance = 1e-3;
+  double angular_tolerance = kAngularTolerance;
   // Detect the polyhedral contacts of thesis §3.1.3 that are not face-face (edge-face,
   // vertex-face, convex edge or vertex in a concave edge or corner) between mesh facets.
   bool polyhedral_contacts = true;

@@ -9,6 +9,7 @@
 
 #include "grasp/geom/types.h"
 #include "grasp/model/assembly.h"
+#include "grasp/model/tolerances.h"
 
 namespace grasp {
 
@@ -20,6 +21,6 @@ struct PartSymmetry {
 };
 
 [[nodiscard]] PartSymmetry part_symmetry(const Part& part, double tolerance,
-                                         double angular_tolerance = 1e-3);
+                                         double angular_tolerance = kAngularTolerance);
 
 }  // namespace grasp

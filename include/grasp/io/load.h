@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "grasp/model/assembly.h"
+#include "grasp/model/tolerances.h"
 
 namespace grasp {
 
@@ -62,7 +63,7 @@ struct LoadResult {
 // Derives planar faces of a mesh-only part by merging edge-adjacent, coplanar facets (within
 // `tolerance` of the seed facet's plane and an angle of at most `angular_tolerance`). Each
 // non-planar facet group becomes a FreeformSurface face. Replaces part.faces.
-void derive_faces_from_facets(Part& part, double tolerance, double angular_tolerance = 1e-3);
+void derive_faces_from_facets(Part& part, double tolerance, double angular_tolerance = kAngularTolerance);
 
 // Recognises cylinders, cones and spheres among the planar faces derive_faces_from_facets gave
 // a mesh-only part: faces joined across edges that turn by less than 30° are grouped, and a

@@ -52,7 +52,7 @@ class ConeCache {
 struct FreedomOptions {
   // Largest angle (radians) between two constraint normals that are merged into one
   // (the contact module's ContactOptions::angular_tolerance default).
-  double angular_tolerance = 1e-3;
+  double angular_tolerance = kAngularTolerance;
   // Row entries smaller than this fraction of the row's largest entry are round-off and set to
   // zero before the exact conversion (a normal (1e-17, 0, 1) is the designer's (0, 0, 1)).
   double relative_zero = 1e-9;
@@ -160,13 +160,13 @@ struct TwistCone {
 // the symmetries (within `tolerance` and `angular_tolerance`), or about any line through a point
 // of symmetry: such a motion maps the set into itself.
 [[nodiscard]] bool is_useless(const Twist& t, const std::vector<PartSymmetry>& symmetries,
-                              double tolerance, double angular_tolerance = 1e-3);
+                              double tolerance, double angular_tolerance = kAngularTolerance);
 
 // The spanning motions of F worth extending to infinity (§3.4.1, last case): the rays, then the
 // lineality basis both ways, without the useless ones. Of a lineality the basis is what is tried,
 // so a useless rotation mixed into a basis vector by the general computation is kept.
 [[nodiscard]] std::vector<Twist> useful_twists(const TwistCone& f,
                                                const std::vector<PartSymmetry>& symmetries,
-                                               double tolerance, double angular_tolerance = 1e-3);
+                                               double tolerance, double angular_tolerance = kAngularTolerance);
 
 }  // namespace grasp

@@ -83,8 +83,8 @@ struct PlanRequest {
   SeparableOptions separable;
   // Length tolerance of the sweeps; 0: the connection graph's tolerance (docs/tolerances.md).
   double tolerance = 0.0;
-  // Local freedom: angular tolerance, round-off clearing, special cases. Its `cache` is ignored:
-  // the run's PlanningContext supplies its own.
+  // Local freedom: round-off clearing, special cases. Its `cache` and `angular_tolerance` are
+  // ignored: the run's PlanningContext supplies its own cache and the connection graph's angle.
   FreedomOptions freedom;
   // Asked when a side is locally free but no motion tried is valid (thesis §3.5). Not owned.
   // Null means path planning is off — the only form of "off".

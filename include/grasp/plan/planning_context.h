@@ -54,7 +54,8 @@ class PlanningContext {
 
   // The sweeps' length tolerance: the request's, else the connection graph's.
   [[nodiscard]] double tolerance() const;
-  // The request's freedom options, with `cache` pointing at the context's exact-cone memo.
+  // The request's freedom options, with `cache` pointing at the context's exact-cone memo and
+  // the connection graph's angular tolerance.
   [[nodiscard]] const FreedomOptions& freedom() const { return freedom_; }
   [[nodiscard]] ConeCache& cones() { return *cones_; }
 
