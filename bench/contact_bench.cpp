@@ -165,8 +165,9 @@ std::string bearing_json(int balls) {
 
 // The bearing's .grasp.json, written once per ball count to the temporary directory.
 std::filesystem::path bearing_file(int balls) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                     ("grasp_bench_bearing_" + std::to_string(balls) + ".grasp.json");
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() /
+      ("grasp_bench_bearing_" + std::to_string(balls) + ".grasp.json");
   std::ofstream(path) << bearing_json(balls);
   return path;
 }

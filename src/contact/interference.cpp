@@ -9,6 +9,8 @@
 //    interior of both triangles (touching surfaces meet only on edges or in a plane), probed
 //    into the wedge behind both faces (probe_wedge), which finds crossed bars whose vertices all
 //    lie outside each other. The threshold is the tolerance plus both parts' mesh deflection.
+#include "grasp/contact/interference.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -17,7 +19,6 @@
 #include <vector>
 
 #include "contact/detail/features.h"
-#include "grasp/contact/interference.h"
 
 namespace grasp {
 namespace {
@@ -27,7 +28,9 @@ struct Tri {
   Vec3 n;
 };
 
-Tri triangle(const TriangleMesh& m, int t) { return {{m.corner(t, 0), m.corner(t, 1), m.corner(t, 2)}, m.normal(t)}; }
+Tri triangle(const TriangleMesh& m, int t) {
+  return {{m.corner(t, 0), m.corner(t, 1), m.corner(t, 2)}, m.normal(t)};
+}
 
 // The interval of L (direction dir) where triangle t crosses the plane with signed vertex
 // distances d (vertices within eps of the plane count as on it).
@@ -87,9 +90,9 @@ std::optional<Vec3> crossing_point(const Tri& a, const Tri& b, double eps) {
         pts.push_back(t.p[k] + d[k] / (d[k] - d[j]) * (t.p[j] - t.p[k]));
       }
     }
-    const auto [pmin, pmax] = std::minmax_element(pts.begin(), pts.end(), [&](const Vec3& x, const Vec3& y) {
-      return dir.dot(x) < dir.dot(y);
-    });
+    const auto [pmin, pmax] =
+        std::minmax_element(pts.begin(), pts.end(),
+                            [&](const Vec3& x, const Vec3& y) { return dir.dot(x) < dir.dot(y); });
     const double s0 = dir.dot(*pmin), s1 = dir.dot(*pmax);
     const double w = s1 > s0 ? (mid - s0) / (s1 - s0) : 0.0;
     return Vec3(*pmin + w * (*pmax - *pmin));
@@ -196,7 +199,8 @@ double distance_beyond(const detail::PartFeatures& f, const Vec3& p, double at_l
 }
 
 // Deepest sample of x's surface inside y (0 when none is deeper than the threshold).
-double sample_depth(const detail::PartFeatures& x, const detail::PartFeatures& y, double threshold) {
+double sample_depth(const detail::PartFeatures& x, const detail::PartFeatures& y,
+                    double threshold) {
   const TriangleMesh& m = x.part->mesh;
   const Box3 region = y.box.inflated(-threshold);
   if (region.empty()) return 0.0;
@@ -330,7 +334,8 @@ std::vector<Interference> unexplained_interferences(const Assembly& assembly,
     double overlap = 0.0;
     for (const Contact& c : l->contacts) overlap = std::max(overlap, c.thread_overlap);
     if (overlap <= 0.0) return false;
-    const double margin = graph.tolerance + assembly.parts[static_cast<std::size_t>(i.a)].mesh_deflection +
+    const double margin = graph.tolerance +
+                          assembly.parts[static_cast<std::size_t>(i.a)].mesh_deflection +
                           assembly.parts[static_cast<std::size_t>(i.b)].mesh_deflection;
     return i.depth <= 1.25 * overlap + margin;
   });

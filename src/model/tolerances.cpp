@@ -16,11 +16,11 @@ double default_length_tolerance(const Assembly& assembly) {
 
 Tolerances resolve_tolerances(const Assembly& assembly, double length, double angular) {
   if (length < 0.0 || !std::isfinite(length))
-    throw Error(assembly.source, "length tolerance " + std::to_string(length) +
-                                     " is negative or not finite");
+    throw Error(assembly.source,
+                "length tolerance " + std::to_string(length) + " is negative or not finite");
   if (!(angular > 0.0) || angular >= std::numbers::pi / 2)
-    throw Error(assembly.source, "angular tolerance " + std::to_string(angular) +
-                                     " rad is not between 0 and pi/2");
+    throw Error(assembly.source,
+                "angular tolerance " + std::to_string(angular) + " rad is not between 0 and pi/2");
   return {length > 0.0 ? length : default_length_tolerance(assembly), angular};
 }
 

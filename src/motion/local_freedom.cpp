@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <unordered_map>
 
 #include "grasp/model/error.h"
@@ -18,7 +19,13 @@ struct ConeCache::Impl {
       return h;
     }
   };
-  std::unordered_map<std::vector<double>, ExactCone, Hash> cones;
+  // The cone of a merged row matrix, and the rows it was computed from after snapping, in the
+  // matrix's own coordinates.
+  struct Entry {
+    ExactCone cone;
+    Eigen::MatrixXd rows;
+  };
+  std::unordered_map<std::vector<double>, Entry, Hash> cones;
   std::int64_t hits = 0, misses = 0;
 };
 
@@ -31,23 +38,6 @@ namespace {
 
 using Eigen::MatrixXd;
 
-// exact_cone through the options' cache, when there is one. The key is the matrix's
-// shape and entries, exactly.
-ExactCone cached_exact_cone(const MatrixXd& a, const FreedomOptions& options) {
-  if (options.cache == nullptr) return exact_cone(a);
-  std::vector<double> key;
-  key.reserve(static_cast<std::size_t>(a.size()) + 1);
-  key.push_back(static_cast<double>(a.cols()));
-  for (Eigen::Index i = 0; i < a.rows(); ++i)
-    for (Eigen::Index j = 0; j < a.cols(); ++j) key.push_back(a(i, j));
-  ConeCache::Impl& c = options.cache->impl();
-  if (auto it = c.cones.find(key); it != c.cones.end()) {
-    ++c.hits;
-    return it->second;
-  }
-  ++c.misses;
-  return c.cones.emplace(std::move(key), exact_cone(a)).first->second;
-}
 using Eigen::VectorXd;
 
 // Merges rows whose directions are within the angular tolerance (docs/design.md): a row within the
@@ -84,12 +74,170 @@ std::vector<Row> merge_directions(const std::vector<Row>& rows, double angular_t
   return reps;
 }
 
+// Tolerant freedom (docs/tolerances.md, "Sliding within the angular tolerance"): a motion that
+// every one of at least three constraints is within the angular tolerance of sliding along must
+// count as sliding, even though the exact cone of the rows as given blocks it — a hexagonal peg
+// whose facet normals lean 1e-7 in and out of the axis in a mesh file is otherwise locked in its
+// hole. Two rows always have an exactly common perpendicular, so three is the least support.
+//
+// Sliding axes are found greedily, up to three mutually orthogonal ones (within the tolerance):
+// each time the direction perpendicular (within sin τ) to the most rows' translational parts (the
+// first three entries; for rows of 6-D twists (v, ω) too), among the cross products of row pairs,
+// refined as the least singular vector of its support and made orthogonal to the axes before it.
+// A ball between the two races of a bearing needs one (its meridian plane's normal, the two
+// rings' fitted axes being 1e-7 apart); the ring on eight balls needs two (its own axis, for the
+// balls' equator normals, and a meridian's). The rows are then rewritten in the frame of the axes
+// (both halves of a twist row turn together), and each row supporting an axis gets that entry
+// set exactly to zero, so that the exact conversion sees the sliding exactly. Nothing happens
+// when every supporting row is exactly perpendicular already: exact models are left alone.
+// Candidates: all O(m²) pairs for up to 48 rows and each row's next 8 beyond that (the rows of one
+// contact come together), each checked against every row: O(m³) at worst, once per distinct
+// matrix (the cone cache keeps the result).
+std::optional<Eigen::Matrix3d> snap_sliding_axis(Eigen::MatrixXd& rows, double angular_tolerance) {
+  const Eigen::Index m = rows.rows();
+  if (m < 3) return std::nullopt;
+  const double sin_tol = std::sin(angular_tolerance);
+  std::vector<Vec3> u;
+  u.reserve(static_cast<std::size_t>(m));
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const Vec3 t = rows.row(i).head<3>().transpose();
+    const double n = t.norm();
+    u.push_back(n > 0.0 ? Vec3(t / n) : Vec3::Zero());
+  }
+  const auto supports = [&](const Vec3& x, const Vec3& v) {
+    return x != Vec3::Zero() && std::abs(x.dot(v)) <= sin_tol;
+  };
+  const auto support = [&](const Vec3& v) {
+    int count = 0;
+    for (const Vec3& x : u) count += supports(x, v) ? 1 : 0;
+    return count;
+  };
+  std::vector<Vec3> axes;
+  bool inexact = false;
+  const std::size_t reach = m <= 48 ? u.size() : 9;
+  while (axes.size() < 3) {
+    Vec3 best = Vec3::Zero();
+    int best_count = 2;
+    if (axes.size() == 2) {
+      best = axes[0].cross(axes[1]).normalized();
+      best_count = support(best);
+    } else {
+      for (std::size_t i = 0; i < u.size(); ++i) {
+        for (std::size_t j = i + 1; j < u.size() && j < i + reach; ++j) {
+          const Vec3 c = u[i].cross(u[j]);
+          const double n = c.norm();
+          if (n <= sin_tol) continue;  // near-parallel: no direction of their own
+          const Vec3 v = c / n;
+          bool orthogonal = true;
+          for (const Vec3& a : axes) orthogonal = orthogonal && std::abs(a.dot(v)) <= sin_tol;
+          if (!orthogonal) continue;
+          const int k = support(v);
+          if (k > best_count) {
+            best_count = k;
+            best = v;
+          }
+        }
+      }
+    }
+    if (best_count < 3) break;
+    // Refine: the direction least seen by the supporting rows, orthogonal to the axes found.
+    Eigen::MatrixXd s(best_count, 3);
+    int r = 0;
+    for (const Vec3& x : u)
+      if (supports(x, best)) s.row(r++) = x.transpose();
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(s, Eigen::ComputeFullV);
+    Vec3 refined = svd.matrixV().col(2);
+    for (const Vec3& a : axes) refined -= a.dot(refined) * a;
+    if (axes.size() < 2 && refined.norm() > 0.5 && support(refined.normalized()) >= best_count)
+      best = refined.normalized();
+    for (const Vec3& x : u) inexact = inexact || (supports(x, best) && x.dot(best) != 0.0);
+    axes.push_back(best);
+  }
+  if (axes.empty() || !inexact) return std::nullopt;
+  // The frame: the axes found, completed to a right-handed orthonormal basis.
+  const std::size_t found = axes.size();
+  if (found == 1) axes.push_back(any_perpendicular(axes[0]));
+  axes[1] = (axes[1] - axes[0].dot(axes[1]) * axes[0]).normalized();
+  const Vec3 third = axes[0].cross(axes[1]);
+  if (found == 3)
+    axes[2] = third;
+  else
+    axes.push_back(third);
+  Eigen::Matrix3d frame;
+  for (int k = 0; k < 3; ++k) frame.row(k) = axes[static_cast<std::size_t>(k)].transpose();
+  // The first `found` frame axes are sliding axes; the others only complete the frame.
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const Vec3 x = u[static_cast<std::size_t>(i)];
+    Vec3 t2 = frame * Vec3(rows.row(i).head<3>().transpose());
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (k < found && supports(x, axes[k])) t2[static_cast<Eigen::Index>(k)] = 0.0;
+    }
+    rows.row(i).head<3>() = t2.transpose();
+    if (rows.cols() == 6) {
+      const Vec3 w = rows.row(i).tail<3>().transpose();
+      rows.row(i).tail<3>() = (frame * w).transpose();
+    }
+  }
+  return frame;
+}
+
 // Clears entries that are round-off relative to `scale`.
 template <class Row>
 void clear_roundoff(Row& r, double scale, double relative_zero) {
   for (Eigen::Index j = 0; j < r.size(); ++j) {
     if (std::abs(r[j]) <= relative_zero * scale) r[j] = 0.0;
   }
+}
+
+using ConeEntry = ConeCache::Impl::Entry;
+
+// The exact cone of the merged rows `a` — snapped (snap_sliding_axis) when `snap`, merged again in
+// the snapped frame — with the lineality, rays and snapped rows mapped back to a's coordinates.
+ConeEntry compute_cone(const MatrixXd& a, bool snap, double angular_tolerance) {
+  MatrixXd rows = a;
+  const std::optional<Eigen::Matrix3d> frame =
+      snap ? snap_sliding_axis(rows, angular_tolerance) : std::nullopt;
+  if (!frame) return {exact_cone(a), a};
+  // Snapping can bring rows within the tolerance of each other: merge once more.
+  std::vector<VectorXd> list;
+  for (Eigen::Index i = 0; i < rows.rows(); ++i) list.emplace_back(rows.row(i).transpose());
+  list = merge_directions(list, angular_tolerance);
+  MatrixXd merged(static_cast<Eigen::Index>(list.size()), a.cols());
+  for (std::size_t i = 0; i < list.size(); ++i)
+    merged.row(static_cast<Eigen::Index>(i)) = list[i].transpose();
+  ExactCone cone = exact_cone(merged);
+  // Back from the frame: x = Rᵀ x' on each 3-vector half.
+  const auto back = [&](VectorXd x) {
+    for (Eigen::Index h = 0; h < x.size(); h += 3)
+      x.segment<3>(h) = frame->transpose() * x.segment<3>(h);
+    return x;
+  };
+  for (VectorXd& l : cone.lineality) l = back(l);
+  for (VectorXd& r : cone.rays) r = back(r);
+  for (Eigen::Index i = 0; i < merged.rows(); ++i)
+    merged.row(i) = back(merged.row(i).transpose()).transpose();
+  return {std::move(cone), std::move(merged)};
+}
+
+// compute_cone through the options' cache, when there is one. The key is the matrix's shape,
+// the snapping flag and the entries, exactly.
+ConeEntry cached_cone(const MatrixXd& a, bool snap, const FreedomOptions& options) {
+  if (options.cache == nullptr) return compute_cone(a, snap, options.angular_tolerance);
+  std::vector<double> key;
+  key.reserve(static_cast<std::size_t>(a.size()) + 3);
+  key.push_back(static_cast<double>(a.cols()));
+  key.push_back(snap ? 1.0 : 0.0);
+  key.push_back(options.angular_tolerance);
+  for (Eigen::Index i = 0; i < a.rows(); ++i)
+    for (Eigen::Index j = 0; j < a.cols(); ++j) key.push_back(a(i, j));
+  ConeCache::Impl& c = options.cache->impl();
+  if (auto it = c.cones.find(key); it != c.cones.end()) {
+    ++c.hits;
+    return it->second;
+  }
+  ++c.misses;
+  return c.cones.emplace(std::move(key), compute_cone(a, snap, options.angular_tolerance))
+      .first->second;
 }
 
 // Orthonormal basis of the span of vs (Gram–Schmidt in the given order, so deterministic).
@@ -162,7 +310,10 @@ TwistCone restricted_cone(const std::vector<PointPlaneConstraint>& constraints,
   const std::vector<Row> merged = merge_directions(rows, options.angular_tolerance);
   MatrixXd a(static_cast<Eigen::Index>(merged.size()), basis.cols());
   for (std::size_t i = 0; i < merged.size(); ++i) a.row(static_cast<Eigen::Index>(i)) = merged[i];
-  const ExactCone cone = cached_exact_cone(a, options);
+  // Snapping works on twist rows in world coordinates; a restriction basis (the §3.3.3 special
+  // cases) has its axial contact's slide exactly already.
+  const bool identity = basis.rows() == 6 && basis.cols() == 6 && basis.isIdentity(0.0);
+  const ExactCone cone = cached_cone(a, identity, options).cone;
   std::vector<VectorXd> lin, rays;
   for (const VectorXd& l : cone.lineality) lin.push_back(basis * l);
   for (const VectorXd& r : cone.rays) rays.push_back(basis * r);
@@ -261,13 +412,15 @@ TranslationCone translational_freedom(const std::vector<Vec3>& normals,
   const std::vector<Vec3> merged = merge_directions(rows, options.angular_tolerance);
   MatrixXd a(static_cast<Eigen::Index>(merged.size()), 3);
   for (std::size_t i = 0; i < merged.size(); ++i) a.row(static_cast<Eigen::Index>(i)) = merged[i];
-  const ExactCone cone = cached_exact_cone(a, options);
+  const ConeEntry entry = cached_cone(a, true, options);
+  const ExactCone& cone = entry.cone;
   const std::vector<VectorXd> lin = orthonormalize(cone.lineality);
   const std::vector<VectorXd> rays = reduce_rays(cone.rays, lin);
   TranslationCone out;
   for (const VectorXd& l : lin) out.lineality.emplace_back(l);
   for (const VectorXd& r : rays) out.rays.emplace_back(r);
-  for (const Vec3& n : merged) out.normals.push_back(n);
+  for (Eigen::Index i = 0; i < entry.rows.rows(); ++i)
+    out.normals.emplace_back(entry.rows.row(i).transpose());
   out.kind = kind_of(out.lineality.size(), out.rays.size());
   return out;
 }

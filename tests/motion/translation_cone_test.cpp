@@ -2,6 +2,9 @@
 // cone worked out by hand and against the brute-force oracle of cone_oracle.h.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+
 #include "contact/contact_test_util.h"
 #include "grasp/io/load.h"
 #include "grasp/motion/local_freedom.h"
@@ -58,8 +61,8 @@ TEST(TranslationCone, NoConstraintIsFull) {
 }
 
 TEST(TranslationCone, CubeOnSlabIsTheUpperHalfSpace) {
-  const ConnectionGraph g = test::graph_of({make_box("slab", {-2, -2, -1}, {3, 3, 0}),
-                                            make_box("cube", {0, 0, 0}, {1, 1, 1})});
+  const ConnectionGraph g = test::graph_of(
+      {make_box("slab", {-2, -2, -1}, {3, 3, 0}), make_box("cube", {0, 0, 0}, {1, 1, 1})});
   const PartSet s = PartSet::of(2, {1});
   const TranslationCone t = translational_freedom(g, s);
   EXPECT_EQ(t.kind, K::half_space);
@@ -74,10 +77,9 @@ TEST(TranslationCone, CubeOnSlabIsTheUpperHalfSpace) {
 }
 
 TEST(TranslationCone, CubeInACornerIsTheOctant) {
-  const ConnectionGraph g = test::graph_of({make_box("floor", {-1, -1, -1}, {3, 3, 0}),
-                                            make_box("wall_x", {-1, 0, 0}, {0, 3, 3}),
-                                            make_box("wall_y", {0, -1, 0}, {3, 0, 3}),
-                                            make_box("cube", {0, 0, 0}, {1, 1, 1})});
+  const ConnectionGraph g = test::graph_of(
+      {make_box("floor", {-1, -1, -1}, {3, 3, 0}), make_box("wall_x", {-1, 0, 0}, {0, 3, 3}),
+       make_box("wall_y", {0, -1, 0}, {3, 0, 3}), make_box("cube", {0, 0, 0}, {1, 1, 1})});
   const PartSet s = PartSet::of(4, {3});
   const TranslationCone t = translational_freedom(g, s);
   EXPECT_EQ(t.kind, K::pointed);
@@ -90,10 +92,9 @@ TEST(TranslationCone, CubeInACornerIsTheOctant) {
 }
 
 TEST(TranslationCone, BoxInAUChannelIsAHalfPlane) {
-  const ConnectionGraph g = test::graph_of({make_box("bottom", {-1, 0, -1}, {2, 5, 0}),
-                                            make_box("left", {-1, 0, 0}, {0, 5, 2}),
-                                            make_box("right", {1, 0, 0}, {2, 5, 2}),
-                                            make_box("box", {0, 1, 0}, {1, 3, 1})});
+  const ConnectionGraph g = test::graph_of(
+      {make_box("bottom", {-1, 0, -1}, {2, 5, 0}), make_box("left", {-1, 0, 0}, {0, 5, 2}),
+       make_box("right", {1, 0, 0}, {2, 5, 2}), make_box("box", {0, 1, 0}, {1, 3, 1})});
   const PartSet s = PartSet::of(4, {3});
   const TranslationCone t = translational_freedom(g, s);
   EXPECT_EQ(t.kind, K::half_plane);
@@ -120,9 +121,9 @@ TEST(TranslationCone, ShaftInAThroughHoleIsTheAxisLine) {
 TEST(TranslationCone, PegInABlindHoleIsOneRay) {
   test::TubeSpec peg;
   peg.height = 3.0;
-  const ConnectionGraph g = test::graph_of({make_tube("ring", test::ring_spec()),
-                                            make_box("bottom", {-3, -3, -1}, {3, 3, 0}),
-                                            make_tube("peg", peg)});
+  const ConnectionGraph g =
+      test::graph_of({make_tube("ring", test::ring_spec()),
+                      make_box("bottom", {-3, -3, -1}, {3, 3, 0}), make_tube("peg", peg)});
   const PartSet s = PartSet::of(3, {2});
   const TranslationCone t = translational_freedom(g, s);
   EXPECT_EQ(t.kind, K::ray);
@@ -156,27 +157,101 @@ TEST(TranslationCone, NearlyParallelNormalsAreMerged) {
   const Vec3 tilted = Vec3(0.1, 0, -1).normalized();
   EXPECT_EQ(translational_freedom({up, tilted}).kind, K::wedge);
   // Every kind by (lineality, rays): a ray from three normals.
-  EXPECT_EQ(translational_freedom({Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(),
-                                   Vec3::UnitZ()})
+  EXPECT_EQ(translational_freedom(
+                {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(), Vec3::UnitZ()})
                 .kind,
             K::ray);
-  EXPECT_EQ(translational_freedom({Vec3::UnitZ(), -Vec3::UnitZ(), Vec3::UnitX(), -Vec3::UnitX()})
-                .kind,
-            K::line);
+  EXPECT_EQ(
+      translational_freedom({Vec3::UnitZ(), -Vec3::UnitZ(), Vec3::UnitX(), -Vec3::UnitX()}).kind,
+      K::line);
   EXPECT_EQ(translational_freedom({Vec3::UnitZ(), -Vec3::UnitZ(), Vec3::UnitX(), -Vec3::UnitX(),
                                    Vec3::UnitY(), -Vec3::UnitY()})
                 .kind,
             K::point);
 }
 
+// Tolerant freedom (docs/tolerances.md, "Sliding within the angular tolerance"). A hexagonal peg
+// in its hole along a tilted axis a, as a mesh file gives it: each pair of opposite facet normals
+// leans by a different few 1e-7 along the axis (float coordinates). Merging makes each pair
+// exactly opposite, but the three pairs still disagree, and the exact cone of the rows as given
+// is the origin. Each normal is within 1e-3 rad of perpendicular to a: the peg slides both ways.
+std::vector<Vec3> hex_normals(const Vec3& axis, const std::array<double, 6>& lean) {
+  const Vec3 a = axis.normalized();
+  const Vec3 e1 = any_perpendicular(a), e2 = a.cross(e1);
+  std::vector<Vec3> out;
+  for (int k = 0; k < 6; ++k) {
+    const double t = k * std::acos(-1.0) / 3;
+    out.push_back((std::cos(t) * e1 + std::sin(t) * e2 + lean[k] * a).normalized());
+  }
+  return out;
+}
+
+const Vec3 kHexAxis = Vec3(1, 2, 3).normalized();
+const std::array<double, 6> kNoise = {3e-7, -2e-7, 1e-7, -4e-7, 2e-7, -1e-7};
+
+TEST(TolerantFreedom, NoisyHexPegSlidesAlongItsAxis) {
+  const TranslationCone t = translational_freedom(hex_normals(kHexAxis, kNoise));
+  EXPECT_EQ(t.kind, K::line);
+  ASSERT_EQ(t.lineality.size(), 1U);
+  // The sliding axis is the one the noisy normals are perpendicular to (their least singular
+  // vector): a within the noise, and the snapped normals exactly perpendicular to it.
+  const Vec3 axis = t.lineality[0];
+  EXPECT_NEAR(std::abs(axis.dot(kHexAxis)), 1.0, 1e-12);
+  EXPECT_LT(axis.cross(kHexAxis).norm(), 1e-6);
+  for (const Vec3& n : t.normals) EXPECT_NEAR(n.dot(axis), 0.0, 1e-12);
+  EXPECT_TRUE(t.contains(axis) && t.contains(-axis));
+  // The same rows with an angular tolerance below the noise: exact arithmetic locks the peg —
+  // what the snapping is for.
+  FreedomOptions exact;
+  exact.angular_tolerance = 1e-9;
+  EXPECT_EQ(translational_freedom(hex_normals(kHexAxis, kNoise), exact).kind, K::point);
+}
+
+TEST(TolerantFreedom, NoisyCapComesOffItsShaftEnd) {
+  // The cap's end face rests on the shaft's end (normal +a for the cap): it leaves along +a only.
+  std::vector<Vec3> normals = hex_normals(kHexAxis, kNoise);
+  normals.push_back(kHexAxis);
+  const TranslationCone t = translational_freedom(normals);
+  EXPECT_EQ(t.kind, K::ray);
+  ASSERT_EQ(t.rays.size(), 1U);
+  EXPECT_NEAR(t.rays[0].dot(kHexAxis), 1.0, 1e-12);
+}
+
+TEST(TolerantFreedom, TaperBeyondTheToleranceIsKeptWithinItSlides) {
+  // A tapered peg: every facet normal leans the same way along a. At 0.01 rad (ten times the
+  // tolerance) the peg comes out along +a, or within the taper angle of it — a pointed cone of
+  // six rays, each 0.01 / cos 30° from a (between two adjacent facet planes) — and cannot go in
+  // further; at 1e-4 rad it counts as sliding both ways.
+  const std::array<double, 6> steep = {0.01, 0.01, 0.01, 0.01, 0.01, 0.01};
+  const TranslationCone t = translational_freedom(hex_normals(kHexAxis, steep));
+  EXPECT_EQ(t.kind, K::pointed);
+  ASSERT_EQ(t.rays.size(), 6U);
+  for (const Vec3& r : t.rays)
+    EXPECT_NEAR(std::acos(r.dot(kHexAxis)), std::atan(0.01 / std::cos(std::acos(-1.0) / 6)), 1e-6);
+  EXPECT_TRUE(t.contains(kHexAxis));
+  EXPECT_FALSE(t.contains(-kHexAxis));
+  const std::array<double, 6> shallow = {1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4};
+  EXPECT_EQ(translational_freedom(hex_normals(kHexAxis, shallow)).kind, K::line);
+}
+
+TEST(TolerantFreedom, ExactModelsAreLeftAsTheyAre) {
+  // Exactly perpendicular rows need no snapping: the cone is bit for bit the exact one.
+  const std::vector<Vec3> exact = {
+      Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(), Vec3(1, 1, 0).normalized(),
+      Vec3::UnitZ()};
+  const TranslationCone t = translational_freedom(exact);
+  EXPECT_EQ(t.kind, K::ray);
+  ASSERT_EQ(t.rays.size(), 1U);
+  EXPECT_EQ(t.rays[0], Vec3::UnitZ());
+}
+
 // The cache changes nothing but the work: the same cones with and without it, and a repeated
 // matrix is converted once.
 TEST(ConeCache, SameConesFewerConversions) {
-  const std::vector<std::vector<Vec3>> cases = {
-      {Vec3::UnitZ()},
-      {Vec3::UnitZ(), -Vec3::UnitZ(), Vec3::UnitX()},
-      {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()},
-      {Vec3::UnitZ()}};
+  const std::vector<std::vector<Vec3>> cases = {{Vec3::UnitZ()},
+                                                {Vec3::UnitZ(), -Vec3::UnitZ(), Vec3::UnitX()},
+                                                {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()},
+                                                {Vec3::UnitZ()}};
   ConeCache cache;
   FreedomOptions cached;
   cached.cache = &cache;

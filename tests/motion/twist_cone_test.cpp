@@ -1,6 +1,8 @@
 // 6-D twist freedom cones (thesis §3.3.1, §3.3.3) and useless motions (§3.3.2).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "contact/contact_test_util.h"
 #include "grasp/io/load.h"
 #include "grasp/motion/local_freedom.h"
@@ -42,7 +44,8 @@ TEST(TwistCone, ShaftInAHoleSlidesAndTurnsAboutItsAxis) {
   test::TubeSpec shaft;
   shaft.base = {0, 0, -1};
   shaft.height = 4.0;
-  const Assembly a = test::make_assembly({make_tube("ring", test::ring_spec()), make_tube("shaft", shaft)});
+  const Assembly a =
+      test::make_assembly({make_tube("ring", test::ring_spec()), make_tube("shaft", shaft)});
   const ConnectionGraph g = complete_assembly(a);
   const PartSet s = PartSet::of(2, {1});
   const Twist slide = Twist::translation(Vec3::UnitZ());
@@ -105,8 +108,8 @@ TEST(TwistCone, ThreadedPegOnlyUnscrews) {
 }
 
 TEST(TwistCone, BlockOnATableMovesInThePlaneAndLifts) {
-  const ConnectionGraph g = test::graph_of({make_box("table", {-2, -2, -1}, {3, 3, 0}),
-                                            make_box("block", {0, 0, 0}, {1, 1, 1})});
+  const ConnectionGraph g = test::graph_of(
+      {make_box("table", {-2, -2, -1}, {3, 3, 0}), make_box("block", {0, 0, 0}, {1, 1, 1})});
   const PartSet s = PartSet::of(2, {1});
   const TwistCone f = twist_freedom(g, s);
   EXPECT_EQ(f.method, TwistCone::Method::general);
@@ -145,8 +148,9 @@ TEST(TwistCone, TwoNonParallelShaftsAreFixed) {
   shaft_x.base = {9, 0, 0};
   shaft_x.axis = Vec3::UnitX();
   shaft_x.ref = Vec3::UnitY();
-  const ConnectionGraph g = test::graph_of({make_tube("ring_z", test::ring_spec()), make_tube("ring_x", ring_x),
-                                            make_tube("shaft_z", shaft_z), make_tube("shaft_x", shaft_x)});
+  const ConnectionGraph g =
+      test::graph_of({make_tube("ring_z", test::ring_spec()), make_tube("ring_x", ring_x),
+                      make_tube("shaft_z", shaft_z), make_tube("shaft_x", shaft_x)});
   PartSet s(4);
   s.insert(2);
   s.insert(3);
@@ -155,6 +159,34 @@ TEST(TwistCone, TwoNonParallelShaftsAreFixed) {
   EXPECT_TRUE(f.fixed());
   // Each shaft alone still slides in its ring.
   EXPECT_EQ(twist_freedom(g, PartSet::of(4, {2})).lineality.size(), 2U);
+}
+
+// Tolerant freedom in 6-D: the noisy hexagonal peg of translation_cone_test.cpp as point-plane
+// constraints at the corners of its six faces (width 2 across flats... each face 2 long axially).
+// Each face's normal leans by its own few 1e-7 along the axis; the peg slides along the axis
+// (a lineality of the translation along a) and can neither turn nor tilt.
+TEST(TolerantFreedom, NoisyHexPegSlidesInSixDimensions) {
+  const Vec3 a = Vec3(1, 2, 3).normalized();
+  const Vec3 e1 = any_perpendicular(a), e2 = a.cross(e1);
+  const double lean[6] = {3e-7, -2e-7, 1e-7, -4e-7, 2e-7, -1e-7};
+  std::vector<PointPlaneConstraint> cs;
+  for (int k = 0; k < 6; ++k) {
+    const double t = k * std::acos(-1.0) / 3;
+    const Vec3 radial = std::cos(t) * e1 + std::sin(t) * e2;
+    const Vec3 along = a.cross(radial);
+    // The hole's face pushes the peg inwards: normal −radial (plus the lean).
+    const Vec3 n = (-radial + lean[k] * a).normalized();
+    for (double s : {0.0, 2.0})
+      for (double w : {-0.5, 0.5}) cs.push_back({0, 1, radial + w * along + s * a, n});
+  }
+  const TwistCone f = twist_freedom(cs);
+  ASSERT_EQ(f.lineality.size(), 1U);
+  EXPECT_TRUE(f.rays.empty());
+  EXPECT_NEAR(std::abs(f.lineality[0].v.dot(a)), 1.0, 1e-9);
+  EXPECT_NEAR(f.lineality[0].omega.norm(), 0.0, 1e-9);
+  FreedomOptions exact;
+  exact.angular_tolerance = 1e-9;
+  EXPECT_TRUE(twist_freedom(cs, exact).lineality.empty());
 }
 
 }  // namespace

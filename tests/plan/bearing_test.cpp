@@ -8,6 +8,7 @@
 // 6 ≈ 6.2 apart and the rings 4 apart: the links are exactly ball–inner and ball–outer.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <string>
 
 #include "grasp/contact/connection_graph.h"
@@ -101,6 +102,38 @@ TEST(Bearing, AngularContactComesApartOuterRingFirst) {
   ASSERT_TRUE(ring_moves || rest_moves);
   // The outer ring goes down relative to the rest.
   EXPECT_NEAR((ring_moves ? 1.0 : -1.0) * first.motion.direction.z(), -1.0, 1e-9);
+}
+
+// The same bearing turned about its axis and then tilted (a designer's model is rarely aligned
+// with the world axes): the facts do not change, but the contact normals of the balls now carry
+// round-off of 1e-16 in every coordinate, and a ball's inner- and outer-ring samples lie in its
+// meridian plane only up to it. Exact arithmetic on those rows as given locked the balls and the
+// outer ring (no sequence); within the angular tolerance they slide (docs/tolerances.md,
+// "Sliding within the angular tolerance"). Regression test for that.
+TEST(Bearing, AngularContactTurnedAndTiltedComesApartTheSame) {
+  Assembly a = bearing("bearing-angular.grasp.json");
+  Pose pose;
+  pose.rotation =
+      (Eigen::AngleAxisd(0.35, Vec3::UnitX()) * Eigen::AngleAxisd(0.1745, Vec3::UnitZ()))
+          .toRotationMatrix();
+  for (Part& p : a.parts) {
+    p.mesh.transform(pose);
+    for (AnalyticFace& f : p.faces) transform(f.surface, pose);
+    p.pose = pose.compose(p.pose);
+  }
+  const Vec3 axis = pose.rotation * Vec3::UnitZ();
+  const int outer = a.find_part("outer ring");
+  const PlanResult r = plan(a, complete_assembly(a), PlanRequest{});
+  ASSERT_EQ(r.status, ExpandStatus::complete) << r.reason;
+  EXPECT_EQ(r.graph.tree_count_string(), "40320");
+  ASSERT_EQ(r.sequence.size(), 9u);
+  const Operation& first = r.sequence.front();
+  ASSERT_EQ(first.motion.type, MotionType::translation);
+  const bool ring_moves = first.moving.size() == 1 && first.moving.contains(outer);
+  const bool rest_moves = first.still.size() == 1 && first.still.contains(outer);
+  ASSERT_TRUE(ring_moves || rest_moves);
+  EXPECT_NEAR((ring_moves ? 1.0 : -1.0) * first.motion.direction.normalized().dot(axis), -1.0,
+              1e-6);
 }
 
 }  // namespace

@@ -1,11 +1,12 @@
 // One tolerance value from the contacts to the plan (issue 11, item 6): the default length
 // tolerance is 1e-6 of the assembly's bounding-box diagonal everywhere — contacts, interference,
 // sweeps — and the connection graph's angular tolerance is the one local freedom uses.
+#include "grasp/model/tolerances.h"
+
 #include <gtest/gtest.h>
 
 #include "grasp/contact/connection_graph.h"
 #include "grasp/model/error.h"
-#include "grasp/model/tolerances.h"
 #include "grasp/plan/planning_context.h"
 #include "grasp/sweep/valid_motion.h"
 #include "support/solids.h"
@@ -15,8 +16,8 @@ namespace {
 
 // Two boxes spanning (0,0,0)–(3,4,12): diagonal 13, so L = 1.3e-5.
 Assembly two_boxes() {
-  return test::make_assembly({test::make_box("base", {0, 0, 0}, {3, 4, 6}),
-                              test::make_box("top", {0, 0, 6}, {3, 4, 12})});
+  return test::make_assembly(
+      {test::make_box("base", {0, 0, 0}, {3, 4, 6}), test::make_box("top", {0, 0, 6}, {3, 4, 12})});
 }
 
 TEST(Tolerances, DefaultIsAMillionthOfTheDiagonal) {
