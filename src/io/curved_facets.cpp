@@ -1,4 +1,5 @@
-// Cylinders, cones and spheres of a mesh-only part, recovered from its facets (issue 11, item 3).
+// Cylinders, cones, spheres and tori of a mesh-only part, recovered from its facets (issue 11,
+// item 3).
 //
 // A mesh file has only triangles; derive_faces_from_facets merges the coplanar ones back into
 // planar faces, so a faceted shaft comes out as one narrow planar face per facet strip. Those
@@ -7,7 +8,7 @@
 //
 //  1. Grouping: planar faces joined across a manifold edge whose two facets turn by less than
 //     kSmoothAngle (30°) are one candidate group (union-find over the faces).
-//  2. Fitting, for each model in turn (cylinder, cone, sphere):
+//  2. Fitting, for each model in turn (cylinder, cone, sphere, torus):
 //     - cylinder: the facet normals are perpendicular to the axis, so the axis is the
 //       eigenvector of the smallest eigenvalue of Σ w n nᵀ (w = facet area);
 //     - cone: the normals make a constant angle with the axis, so they lie in a plane
@@ -17,13 +18,19 @@
 //       vertices: an algebraic circle fit of the vertices projected along the axis as the start,
 //       refined by Gauss-Newton on the radial residuals |x − c| − (k t + b) (k = 0 for a
 //       cylinder);
-//     - sphere: an algebraic sphere fit of the vertices, refined by Gauss-Newton on |v − c| − R.
+//     - sphere: an algebraic sphere fit of the vertices, refined by Gauss-Newton on |v − c| − R;
+//     - torus: the normal lines of a surface of revolution meet its axis, so the axis is the line
+//       that best meets the facets' normal lines (linear in its Plücker coordinates); in the
+//       meridian half-plane (distance from the axis, height) the vertices then lie on the tube's
+//       circle about (R, z₀), fitted algebraically, and Gauss-Newton on the vertices' distances
+//       refines centre, axis, R and r. A major radius no larger than the acceptance bound is a
+//       sphere's (tried first) and is refused, as are spindle tori (r ≥ R).
 //  3. Acceptance (docs/contacts.md, "Curved faces of meshes"): the largest distance e of the
 //     group's vertices from the fitted surface is at most max(L, h / 10), h the chord height
 //     (largest distance of the facets' edge midpoints and centroids from the surface); the group
 //     has at least kMinFaces faces and its normals turn by at least kMinCoverage. A faceting
 //     samples its surface at the vertices, so their scatter must be small beside the chord
-//     height; a torus, a wavy or a twisted strip leaves vertices far off every model.
+//     height; a wavy or a twisted strip or a freeform bump leaves vertices far off every model.
 //  4. A rejected group with faces much larger than its typical face (a flat tangent to a
 //     rounded end, as in a slot) loses its largest face and its pieces are tried again.
 //
@@ -143,6 +150,51 @@ double angular_extent(const std::vector<double>& angles) {
   double gap = a.front() + 2.0 * kPi - a.back();
   for (std::size_t i = 1; i < a.size(); ++i) gap = std::max(gap, a[i] - a[i - 1]);
   return 2.0 * kPi - gap;
+}
+
+// The angular range about the axis (origin, axis) covered by the group's vertices, measured from
+// `ref`: the circle less the largest gap between the vertices' angles, or a full turn when that
+// gap is no wider than the widest facet (the gaps of a closed surface are one facet wide).
+AngularRange vertex_angles(const TriangleMesh& mesh, const Group& g, const Vec3& origin,
+                           const Vec3& axis, const Vec3& ref) {
+  const Vec3 other = axis.cross(ref);
+  std::vector<double> va;
+  va.reserve(g.vertices.size());
+  for (const int v : g.vertices) {
+    const Vec3 d = mesh.vertices[v] - origin;
+    va.push_back(std::atan2(other.dot(d), ref.dot(d)));
+  }
+  std::sort(va.begin(), va.end());
+  double gap = va.front() + 2.0 * kPi - va.back();
+  double gap_end = va.front();
+  for (std::size_t i = 1; i < va.size(); ++i) {
+    if (va[i] - va[i - 1] > gap) {
+      gap = va[i] - va[i - 1];
+      gap_end = va[i];
+    }
+  }
+  double widest_facet = 0.0;
+  for (const int tri : g.triangles) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    double th[3];
+    for (int c = 0; c < 3; ++c) {
+      const Vec3 d = mesh.corner(tri, c) - origin;
+      th[c] = std::atan2(other.dot(d), ref.dot(d));
+    }
+    const double top = std::max({th[0], th[1], th[2]});
+    for (double& x : th) {
+      if (top - x > kPi) x += 2.0 * kPi;
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+    widest_facet = std::max(widest_facet, hi - lo);
+  }
+  AngularRange range{0.0, 2.0 * kPi};
+  if (gap > widest_facet + 1e-9) {
+    range.start = gap_end < 0.0 ? gap_end + 2.0 * kPi : gap_end;
+    range.span = 2.0 * kPi - gap;
+  }
+  return range;
 }
 
 // Axisymmetric fit: a cylinder (cone = false) or a cone about the axis direction `a`.
@@ -288,44 +340,7 @@ std::optional<Fit> fit_axisymmetric(const TriangleMesh& mesh, const Group& g, co
   {
     const Vec3 ax = cone ? std::get<ConicalSurface>(fit.surface).axis : a;
     const Vec3 ref = cone ? std::get<ConicalSurface>(fit.surface).ref : e1;
-    const Vec3 other = ax.cross(ref);
-    std::vector<double> va(nv);
-    for (std::size_t i = 0; i < nv; ++i) {
-      const Vec3 d = mesh.vertices[g.vertices[i]] - foot;
-      va[i] = std::atan2(other.dot(d), ref.dot(d));
-    }
-    std::sort(va.begin(), va.end());
-    double gap = va.front() + 2.0 * kPi - va.back();
-    double gap_end = va.front();
-    for (std::size_t i = 1; i < va.size(); ++i) {
-      if (va[i] - va[i - 1] > gap) {
-        gap = va[i] - va[i - 1];
-        gap_end = va[i];
-      }
-    }
-    // A full turn leaves gaps of one facet only; the faces' own triangles decide whether the
-    // surface closes: it does when the largest vertex gap is no wider than a facet's turn.
-    double widest_facet = 0.0;
-    for (const int tri : g.triangles) {
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-      double th[3];
-      for (int c = 0; c < 3; ++c) {
-        const Vec3 d = mesh.corner(tri, c) - foot;
-        th[c] = std::atan2(other.dot(d), ref.dot(d));
-      }
-      const double top = std::max({th[0], th[1], th[2]});
-      for (double& x : th) {
-        if (top - x > kPi) x += 2.0 * kPi;
-        lo = std::min(lo, x);
-        hi = std::max(hi, x);
-      }
-      widest_facet = std::max(widest_facet, hi - lo);
-    }
-    AngularRange range{0.0, 2.0 * kPi};
-    if (gap > widest_facet + 1e-9) {
-      range.start = gap_end < 0.0 ? gap_end + 2.0 * kPi : gap_end;
-      range.span = 2.0 * kPi - gap;
-    }
+    const AngularRange range = vertex_angles(mesh, g, foot, ax, ref);
     if (auto* c = std::get_if<CylindricalSurface>(&fit.surface)) c->angles = range;
     if (auto* k = std::get_if<ConicalSurface>(&fit.surface)) k->angles = range;
   }
@@ -405,7 +420,148 @@ std::optional<Fit> fit_sphere(const TriangleMesh& mesh, const MeshTopology& topo
   return fit;
 }
 
-// The first model (cylinder, cone, sphere) that passes the acceptance test, if any.
+// Largest turn of the facet normals: twice the largest angle of a normal from their (area
+// weighted) mean direction; π when the mean vanishes (a closed surface).
+double normal_turn(const Normals& nm) {
+  Vec3 mean = Vec3::Zero();
+  for (std::size_t i = 0; i < nm.n.size(); ++i) mean += nm.w[i] * nm.n[i];
+  if (!(mean.norm() > 0.0)) return kPi;
+  const Vec3 dir = mean.normalized();
+  double widest = 0.0;
+  for (const Vec3& n : nm.n)
+    widest = std::max(widest, 2.0 * std::acos(std::clamp(n.dot(dir), -1.0, 1.0)));
+  return widest;
+}
+
+// Torus: (centre c, unit axis a, major radius R, minor radius r); a point v at height
+// z = a·(v − c) and distance ρ from the axis lies at |hypot(ρ − R, z) − r| from the surface.
+struct TorusParams {
+  Vec3 center;
+  Vec3 axis;
+  double major = 0.0, minor = 0.0;
+  [[nodiscard]] double distance(const Vec3& v) const {
+    const Vec3 d = v - center;
+    const double z = axis.dot(d);
+    return std::abs(std::hypot((d - z * axis).norm() - major, z) - minor);
+  }
+};
+
+// The axis of a surface of revolution from its normal lines, which all meet it. The normal line
+// (c, n) of a facet meets the line through p along a when (c − p)·(n × a) = 0, that is
+// a·(c × n) + n·(p × a) = 0: linear in the axis' Plücker coordinates (a, m = p × a). The axis is
+// the smallest-eigenvalue eigenvector of Σ w l lᵀ over l = (c × n, n), in coordinates centred
+// on the group and scaled to its size. None when that eigenvector is no line of finite position
+// (its direction part a small beside m: normals parallel, as on a plane).
+std::optional<std::pair<Vec3, Vec3>> axis_from_normal_lines(const Normals& nm, const Vec3& origin,
+                                                            double scale) {
+  Eigen::Matrix<double, 6, 6> m = Eigen::Matrix<double, 6, 6>::Zero();
+  for (std::size_t i = 0; i < nm.n.size(); ++i) {
+    const Vec3 c = (nm.centroid[i] - origin) / scale;
+    Eigen::Matrix<double, 6, 1> l;
+    l << c.cross(nm.n[i]), nm.n[i];
+    m += nm.w[i] * l * l.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> solver(m);
+  const Eigen::Matrix<double, 6, 1> x = solver.eigenvectors().col(0);
+  const Vec3 a = x.head<3>(), moment = x.tail<3>();
+  if (!x.allFinite() || a.norm() < 0.1 * x.norm()) return std::nullopt;
+  // m = p × a gives the axis' point nearest the origin: p = a × m / |a|².
+  const Vec3 p = origin + scale * a.cross(moment) / a.squaredNorm();
+  return std::make_pair(p, Vec3(a.normalized()));
+}
+
+// Torus fit: the axis from the normal lines; in the meridian half-plane (ρ, z) the vertices lie
+// on the tube's circle about (R, z₀): an algebraic circle fit of them gives R, z₀ and r; then
+// Gauss-Newton on the vertices' distances refines all seven parameters (centre, axis, R, r).
+std::optional<Fit> fit_torus(const TriangleMesh& mesh, const Group& g, const Normals& nm,
+                             double tolerance) {
+  const std::size_t nv = g.vertices.size();
+  if (nv < 7 || normal_turn(nm) < kMinCoverage) return std::nullopt;
+  Vec3 origin = Vec3::Zero();
+  for (const int v : g.vertices) origin += mesh.vertices[v];
+  origin /= static_cast<double>(nv);
+  double scale = 0.0;
+  for (const int v : g.vertices) scale = std::max(scale, (mesh.vertices[v] - origin).norm());
+  if (!(scale > 0.0)) return std::nullopt;
+  const auto line = axis_from_normal_lines(nm, origin, scale);
+  if (!line) return std::nullopt;
+  TorusParams t;
+  t.axis = line->second;
+  {
+    std::vector<Vec2> q(nv);
+    for (std::size_t i = 0; i < nv; ++i) {
+      const Vec3 d = mesh.vertices[g.vertices[i]] - line->first;
+      const double z = t.axis.dot(d);
+      q[i] = {(d - z * t.axis).norm(), z};
+    }
+    const std::optional<Vec2> c = algebraic_circle_center(q);
+    if (!c) return std::nullopt;
+    double r = 0.0;
+    for (const Vec2& x : q) r += (x - *c).norm();
+    t.center = line->first + c->y() * t.axis;
+    t.major = c->x();
+    t.minor = r / static_cast<double>(nv);
+  }
+  // Gauss-Newton: residual hypot(ρ − R, z) − r; unknowns the centre (3), the axis turned
+  // towards b1, b2 ⟂ a (2), R and r. With u, w the unit tube-radial components, ∂/∂c = −(u e +
+  // w a) (e the radial unit vector), ∂/∂a·bₖ = (bₖ·d)(w − u z/ρ), ∂/∂R = −u, ∂/∂r = −1.
+  Eigen::MatrixXd jac(nv, 7);
+  Eigen::VectorXd res(nv);
+  for (int step = 0; step < kGaussNewtonSteps; ++step) {
+    const auto [b1, b2] = plane_frame(t.axis);
+    for (std::size_t i = 0; i < nv; ++i) {
+      const Vec3 d = mesh.vertices[g.vertices[i]] - t.center;
+      const double z = t.axis.dot(d);
+      const Vec3 radial = d - z * t.axis;
+      const double rho = radial.norm();
+      const Vec3 e = rho > 0.0 ? Vec3(radial / rho) : b1;
+      const double q = std::hypot(rho - t.major, z);
+      const double u = q > 0.0 ? (rho - t.major) / q : 1.0, w = q > 0.0 ? z / q : 0.0;
+      const double tilt = rho > 0.0 ? w - u * z / rho : w;
+      const Vec3 dc = -(u * e + w * t.axis);
+      const auto row = static_cast<Eigen::Index>(i);
+      res(row) = q - t.minor;
+      jac.row(row) << dc.x(), dc.y(), dc.z(), b1.dot(d) * tilt, b2.dot(d) * tilt, -u, -1.0;
+    }
+    const Eigen::Matrix<double, 7, 7> jtj = jac.transpose() * jac;
+    const Eigen::Matrix<double, 7, 1> delta = jtj.ldlt().solve(-(jac.transpose() * res));
+    if (!delta.allFinite()) return std::nullopt;
+    t.center += delta.head<3>();
+    t.axis = (t.axis + delta(3) * b1 + delta(4) * b2).normalized();
+    t.major += delta(5);
+    t.minor += delta(6);
+    if (delta.norm() <= 1e-15 * (1.0 + t.center.norm() + t.major + t.minor)) break;
+  }
+  if (!(t.minor > 0.0) || !std::isfinite(t.major)) return std::nullopt;
+  Fit fit;
+  for (const int v : g.vertices) fit.error = std::max(fit.error, t.distance(mesh.vertices[v]));
+  for (const Vec3& s : facet_samples(mesh, g.triangles)) fit.sag = std::max(fit.sag, t.distance(s));
+  // A major radius within the acceptance bound of zero is a sphere (tried before, and kept a
+  // sphere); the tube must not reach over the axis (no spindle tori).
+  const double bound = std::max(tolerance, kScatterFraction * fit.sag);
+  if (!(t.major > bound) || t.minor >= t.major) return std::nullopt;
+  // Convex (an O-ring) when the outward normals point away from the centre circle.
+  double outward = 0.0;
+  for (std::size_t i = 0; i < nm.n.size(); ++i) {
+    const Vec3 d = nm.centroid[i] - t.center;
+    const Vec3 radial = d - t.axis.dot(d) * t.axis;
+    if (!(radial.norm() > 0.0)) continue;
+    const Vec3 on_circle = t.center + t.major * radial.normalized();
+    outward += nm.w[i] * nm.n[i].dot(nm.centroid[i] - on_circle);
+  }
+  ToroidalSurface s;
+  s.center = t.center;
+  s.axis = t.axis;
+  s.ref = plane_frame(t.axis).first;
+  s.major_radius = t.major;
+  s.minor_radius = t.minor;
+  s.convex = outward > 0.0;
+  s.angles = vertex_angles(mesh, g, t.center, s.axis, s.ref);
+  fit.surface = s;
+  return fit;
+}
+
+// The first model (cylinder, cone, sphere, torus) that passes the acceptance test, if any.
 std::optional<Fit> fit_group(const TriangleMesh& mesh, const MeshTopology& topology, const Group& g,
                              const std::vector<int>& in_group, double tolerance) {
   if (static_cast<int>(g.faces.size()) < kMinFaces) return std::nullopt;
@@ -433,6 +589,8 @@ std::optional<Fit> fit_group(const TriangleMesh& mesh, const MeshTopology& topol
   f = fit_axisymmetric(mesh, g, nm, smallest_eigenvector(centred), true);
   if (accepted(f)) return f;
   f = fit_sphere(mesh, topology, g, nm, in_group);
+  if (accepted(f)) return f;
+  f = fit_torus(mesh, g, nm, tolerance);
   if (accepted(f)) return f;
   return std::nullopt;
 }

@@ -1,4 +1,4 @@
-// Cylinders, cones and spheres recognised among the facets of mesh-only parts
+// Cylinders, cones, spheres and tori recognised among the facets of mesh-only parts
 // (fit_curved_faces). Each mesh is generated here with its vertices on a known surface, so the
 // fitted parameters are checked against the generating ones, and the chord height against
 // r·(1 − cos(π/n)) worked out by hand.
@@ -234,12 +234,172 @@ TEST(CurvedFacets, CoarsePrismIsNotACylinder) {
   EXPECT_EQ(p.faces.size(), 14u);
 }
 
-TEST(CurvedFacets, TorusIsNoCylinderConeOrSphere) {
+TEST(CurvedFacets, FullTorusIsOneTorus) {
   Part p = torus(20.0, 5.0, 36, 18);  // 10° and 20° between neighbouring facets
-  const std::size_t before = p.faces.size();
+  EXPECT_EQ(fit_curved_faces(p, kTol), 1);
+  ASSERT_EQ(p.faces.size(), 1u);
+  const auto* t = std::get_if<ToroidalSurface>(&p.faces[0].surface);
+  ASSERT_NE(t, nullptr);
+  // The vertices are on the generating torus: its parameters come back to rounding.
+  EXPECT_NEAR(t->major_radius, 20.0, 1e-9);
+  EXPECT_NEAR(t->minor_radius, 5.0, 1e-9);
+  EXPECT_NEAR(std::abs(t->axis.dot(Vec3::UnitZ())), 1.0, 1e-12);
+  EXPECT_NEAR(t->center.norm(), 0.0, 1e-9);
+  EXPECT_TRUE(t->convex);
+  EXPECT_TRUE(t->angles.full());
+  EXPECT_TRUE(p.faces[0].from_facets);
+  EXPECT_LT(p.faces[0].fit_error, 1e-9);
+  EXPECT_EQ(p.faces[0].triangles.size(), p.mesh.triangles.size());
+  // Chord height: at least that of the outer equator's 36 chords, 25 (1 − cos 5°), at most that
+  // plus the tube's 18-chord sag 5 (1 − cos 10°).
+  EXPECT_GE(p.mesh_deflection, 25.0 * (1 - std::cos(kPi / 36)) - 1e-12);
+  EXPECT_LE(p.mesh_deflection, 25.0 * (1 - std::cos(kPi / 36)) + 5.0 * (1 - std::cos(kPi / 18)));
+}
+
+// A bearing's inner ring: the profile 10 ≤ r ≤ 14, |z| ≤ 5, less the groove — the torus of centre
+// circle 16 and tube 3 — where it reaches r < 14: the tube's angles φ (from the outward radial
+// direction towards +axis) with 16 + 3 cos φ ≤ 14, cos φ ≤ −2/3, split into `tube_steps`. The
+// ring is revolved about `axis` through `centre` with `segments` facets per turn.
+Part grooved_ring(int segments, int tube_steps, const Vec3& centre, const Vec3& axis) {
+  const double phi0 = std::acos(-2.0 / 3.0);  // 131.8°
+  std::vector<std::pair<double, double>> profile = {{10, -5}, {14, -5}};
+  for (int k = 0; k <= tube_steps; ++k) {  // from φ = 2π − φ0 (below) back to φ0 (above)
+    const double phi = 2 * kPi - phi0 - (2 * kPi - 2 * phi0) * k / tube_steps;
+    profile.emplace_back(16 + 3 * std::cos(phi), 3 * std::sin(phi));
+  }
+  profile.emplace_back(14, 5);
+  profile.emplace_back(10, 5);
+  const Vec3 a = axis.normalized();
+  const Vec3 e1 = any_perpendicular(a).normalized(), e2 = a.cross(e1);
+  std::vector<Vec3> v;
+  const int n = segments, m = static_cast<int>(profile.size());
+  for (int j = 0; j < n; ++j) {
+    const double th = 2 * kPi * j / n;
+    for (const auto& [r, z] : profile)
+      v.push_back(centre + r * (std::cos(th) * e1 + std::sin(th) * e2) + z * a);
+  }
+  std::vector<std::vector<int>> faces;
+  for (int j = 0; j < n; ++j) {
+    const int j1 = (j + 1) % n;
+    for (int k = 0; k < m; ++k) {
+      const int k1 = (k + 1) % m;
+      faces.push_back({j * m + k, j1 * m + k, j1 * m + k1, j * m + k1});
+    }
+  }
+  return test::make_polyhedron("inner ring", v, faces);
+}
+
+TEST(CurvedFacets, BearingGrooveOnATiltedAxisIsAConcaveTorus) {
+  const Vec3 axis = Vec3(1, 2, 3).normalized(), centre(5, -3, 7);
+  Part p = grooved_ring(48, 8, centre, axis);  // 7.5° and 12.05° between facets
+  // The bore, the two lands at r = 14 and the groove; the flat ends stay planar.
+  EXPECT_EQ(fit_curved_faces(p, kTol), 4);
+  const auto tori = faces_of<ToroidalSurface>(p);
+  ASSERT_EQ(tori.size(), 1u);
+  const ToroidalSurface& t = *tori[0];
+  EXPECT_NEAR(t.major_radius, 16.0, 1e-9);
+  EXPECT_NEAR(t.minor_radius, 3.0, 1e-9);
+  EXPECT_NEAR(t.axis.cross(axis).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((t.center - centre).norm(), 0.0, 1e-9);
+  EXPECT_FALSE(t.convex);  // a groove: the outward normal points to the tube's centre
+  EXPECT_TRUE(t.angles.full());
+  const AnalyticFace* f = face_with(p, SurfaceType::torus);
+  EXPECT_TRUE(f->from_facets);
+  EXPECT_LT(f->fit_error, 1e-9);
+  EXPECT_EQ(f->triangles.size(), 2u * 48 * 8);
+  EXPECT_EQ(faces_of<CylindricalSurface>(p).size(), 3u);
+  EXPECT_EQ(faces_of<PlanarSurface>(p).size(), 2u);
+  // The largest chord height is on the lands' r = 14 circles, 14 (1 − cos 3.75°) ≈ 0.030; the
+  // groove's chords sag less: its tube chords by 3 (1 − cos 6.03°) ≈ 0.017 and its circles, of
+  // radii 13 to 14, no more than the lands'; a quad's centre by at most the sum of the two.
+  EXPECT_GE(p.mesh_deflection, 14.0 * (1 - std::cos(kPi / 48)) - 1e-12);
+  EXPECT_LE(p.mesh_deflection,
+            14.0 * (1 - std::cos(kPi / 48)) + 3.0 * (1 - std::cos(std::acos(2.0 / 3.0) / 8)));
+}
+
+TEST(CurvedFacets, FloatRoundedGrooveIsStillATorus) {
+  // Coordinates rounded to float as in a binary STL, the ring 100 from the origin: a scatter of
+  // a few 1e-6, under the acceptance bound max(L, h/10) with h ≥ 0.017.
+  Part p = grooved_ring(48, 8, Vec3(100, 50, 20), Vec3::UnitZ());
+  for (Vec3& v : p.mesh.vertices) v = v.cast<float>().cast<double>();
+  p = test::as_mesh(std::move(p), 1e-5);
+  EXPECT_EQ(fit_curved_faces(p, 1e-5), 4);
+  const auto tori = faces_of<ToroidalSurface>(p);
+  ASSERT_EQ(tori.size(), 1u);
+  EXPECT_NEAR(tori[0]->major_radius, 16.0, 1e-4);
+  EXPECT_NEAR(tori[0]->minor_radius, 3.0, 1e-4);
+  EXPECT_NEAR((tori[0]->center - Vec3(100, 50, 20)).norm(), 0.0, 1e-4);
+  const AnalyticFace* f = face_with(p, SurfaceType::torus);
+  EXPECT_GT(f->fit_error, 0.0);
+  EXPECT_LT(f->fit_error, 1e-5);
+}
+
+TEST(CurvedFacets, CylinderAndSphereAreNoTori) {
+  Part shaft = faceted_tube(0.0, 18.0, 24);
+  EXPECT_EQ(fit_curved_faces(shaft, kTol), 1);
+  EXPECT_EQ(faces_of<CylindricalSurface>(shaft).size(), 1u);
+  EXPECT_TRUE(faces_of<ToroidalSurface>(shaft).empty());
+  Part ball = test::make_ball("ball", Vec3(1, 2, 3), 6.0, 16, /*analytic=*/false);
+  EXPECT_EQ(fit_curved_faces(ball, kTol), 1);
+  EXPECT_EQ(faces_of<SphericalSurface>(ball).size(), 1u);
+  EXPECT_TRUE(faces_of<ToroidalSurface>(ball).empty());
+  // A band of a sphere (latitudes −60° to 60° in 15° steps) is a torus of major radius 0: it
+  // stays a sphere.
+  std::vector<std::pair<double, double>> band;
+  for (int k = 0; k <= 8; ++k) {
+    const double lat = -kPi / 3 + kPi / 12 * k;
+    band.emplace_back(6 * std::cos(lat), 6 * std::sin(lat));
+  }
+  Part zone = revolved(band, 48);
+  EXPECT_EQ(fit_curved_faces(zone, kTol), 1);
+  EXPECT_EQ(faces_of<SphericalSurface>(zone).size(), 1u);
+  EXPECT_TRUE(faces_of<ToroidalSurface>(zone).empty());
+}
+
+TEST(CurvedFacets, FreeformBumpIsNoTorus) {
+  // A block 20 × 20 whose top is the elliptic bump z = 10 + 3 exp(−x²/100 − y²/25), 24 × 24
+  // quads each split in two: its facets turn gently (at most about 27° of slope), but the
+  // bump is no surface of revolution — its normals meet no common line — so the vertices stay
+  // far (about a tenth of its height) from every model's best fit.
+  const int n = 24;
+  std::vector<Vec3> v;
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; j <= n; ++j) {
+      const double x = -10 + 20.0 * i / n, y = -10 + 20.0 * j / n;
+      v.emplace_back(x, y, 10 + 3 * std::exp(-x * x / 100 - y * y / 25));
+    }
+  }
+  const int c0 = static_cast<int>(v.size());
+  for (const auto& [x, y] : {std::pair{-10, -10}, {10, -10}, {10, 10}, {-10, 10}})
+    v.emplace_back(x, y, 0);
+  auto at = [&](int i, int j) { return i * (n + 1) + j; };
+  std::vector<std::vector<int>> faces;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      faces.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      faces.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  }
+  faces.push_back({c0, c0 + 3, c0 + 2, c0 + 1});  // bottom
+  // The four sides, each a bottom edge and the top's boundary above it (fans from a corner).
+  std::vector<int> south = {c0, c0 + 1}, east = {c0 + 1, c0 + 2}, north = {c0 + 2, c0 + 3},
+                   west = {c0 + 3, c0};
+  for (int k = n; k >= 0; --k) {
+    south.push_back(at(k, 0));
+    east.push_back(at(n, k));
+    north.push_back(at(n - k, n));
+    west.push_back(at(0, n - k));
+  }
+  faces.push_back(south);
+  faces.push_back(east);
+  faces.push_back(north);
+  faces.push_back(west);
+  Part p = test::as_mesh(test::make_polyhedron("bump", v, faces));
   EXPECT_EQ(fit_curved_faces(p, kTol), 0);
-  EXPECT_EQ(p.faces.size(), before);
-  for (const AnalyticFace& f : p.faces) EXPECT_EQ(surface_type(f.surface), SurfaceType::plane);
+  EXPECT_TRUE(faces_of<ToroidalSurface>(p).empty());
+  EXPECT_TRUE(faces_of<SphericalSurface>(p).empty());
+  EXPECT_TRUE(faces_of<CylindricalSurface>(p).empty());
+  EXPECT_TRUE(faces_of<ConicalSurface>(p).empty());
 }
 
 TEST(CurvedFacets, WavyShaftIsNotACylinder) {
@@ -253,6 +413,7 @@ TEST(CurvedFacets, WavyShaftIsNotACylinder) {
   EXPECT_TRUE(faces_of<CylindricalSurface>(p).empty());
   EXPECT_TRUE(faces_of<ConicalSurface>(p).empty());
   EXPECT_TRUE(faces_of<SphericalSurface>(p).empty());
+  EXPECT_TRUE(faces_of<ToroidalSurface>(p).empty());
 }
 
 TEST(CurvedFacets, SlotKeepsItsFlatsAndFitsItsRoundEnds) {

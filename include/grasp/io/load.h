@@ -64,13 +64,13 @@ struct LoadResult {
 // non-planar facet group becomes a FreeformSurface face. Replaces part.faces.
 void derive_faces_from_facets(Part& part, double tolerance, double angular_tolerance = 1e-3);
 
-// Recognises cylinders, cones and spheres among the planar faces derive_faces_from_facets gave
-// a mesh-only part: faces joined across edges that turn by less than 30° are grouped, and a
-// group becomes one CylindricalSurface, ConicalSurface or SphericalSurface face (from_facets,
-// its fit_error set) when it passes the acceptance test of docs/contacts.md ("Curved faces of
-// meshes"). Raises part.mesh_deflection to the largest chord height plus fit error of the
-// fitted faces, as for a CAD surface meshed with that deflection. `tolerance` is the length
-// tolerance. Returns the number of faces fitted.
+// Recognises cylinders, cones, spheres and tori among the planar faces derive_faces_from_facets
+// gave a mesh-only part: faces joined across edges that turn by less than 30° are grouped, and a
+// group becomes one CylindricalSurface, ConicalSurface, SphericalSurface or ToroidalSurface face
+// (from_facets, its fit_error set) when it passes the acceptance test of docs/contacts.md
+// ("Curved faces of meshes"). Raises part.mesh_deflection to the largest chord height plus fit
+// error of the fitted faces, as for a CAD surface meshed with that deflection. `tolerance` is the
+// length tolerance. Returns the number of faces fitted.
 int fit_curved_faces(Part& part, double tolerance);
 
 // Checks a freshly loaded mesh part: throws for an empty mesh or non-finite coordinates; adds a
