@@ -3,26 +3,37 @@
 // to give the connection graph of the exact original: the same links, with the same contact
 // types. The twin knows nothing of the exact surfaces; its cylinders come from the facets
 // (fit_curved_faces). Thread declarations are copied over, since a mesh file cannot carry them.
+// The bearings' twins need the tori of their grooves recognised (issue 11, item 8).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "grasp/contact/connection_graph.h"
-#include "support/solids.h"
 #include "grasp/contact/interference.h"
 #include "grasp/io/load.h"
 #include "grasp/plan/planner.h"
 #include "support/files.h"
+#include "support/solids.h"
 
 namespace grasp {
 namespace {
 
 using test::binary_stl;
 
+// Sanitizer and unoptimised builds run the interference check on the bearing balls' fine meshes
+// some hundred times slower (tests/plan/bearing_test.cpp): there the bearing twins are checked
+// for their links only.
+#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
+constexpr bool kReduced = true;
+#else
+constexpr bool kReduced = false;
+#endif
 
 // Per link (by part names), the sorted contact types.
 std::map<std::pair<std::string, std::string>, std::vector<std::string>> links_by_name(
@@ -63,7 +74,74 @@ TEST_P(StlTwin, SameLinksAndContactTypesAsTheOriginal) {
   const ConnectionGraph ge = complete_assembly(exact, o);
   const ConnectionGraph gt = complete_assembly(twin, o);
   EXPECT_EQ(links_by_name(twin, gt), links_by_name(exact, ge));
+  if (kReduced && std::string(GetParam()).starts_with("bearing")) return;
   EXPECT_TRUE(find_interferences(twin).empty());
+}
+
+// The bearings' twins against the facts of tests/plan/bearing_test.cpp, derived by hand from the
+// generator's numbers: each ring's groove is one torus of centre circle 16 and tube 3 about the
+// z axis, each ball one whole sphere of radius 3 on the pitch circle; every ball touches the
+// inner ring at the 7 samples every 15° of φ in [131.8°, 228.2°] and the outer ring at the 7 of
+// |φ| ≤ 48.2° (the angular variant: the 4 of them at φ ≤ 0), all 3 from the ball's centre;
+// nothing else touches.
+void expect_bearing_twin(const char* file, std::size_t outer_points) {
+  SCOPED_TRACE(file);
+  test::TempDir dir("grasp_stl_twin");
+  const Assembly twin = stl_twin(product(file), dir);
+  ASSERT_EQ(twin.parts.size(), 10u);
+  const int inner = twin.find_part("inner ring"), outer = twin.find_part("outer ring");
+  ASSERT_GE(inner, 0);
+  ASSERT_GE(outer, 0);
+  for (const int ring : {inner, outer}) {
+    int tori = 0;
+    for (const AnalyticFace& f : twin.parts[ring].faces) {
+      const auto* t = std::get_if<ToroidalSurface>(&f.surface);
+      if (t == nullptr) continue;
+      ++tori;
+      EXPECT_TRUE(f.from_facets);
+      EXPECT_FALSE(t->convex);
+      EXPECT_TRUE(t->angles.full());
+      // Binary STL rounds the coordinates (at most 24 from the origin) to float: a fit error
+      // of a few 1e-6, and the parameters known to about that.
+      EXPECT_GT(f.fit_error, 0.0);
+      EXPECT_LT(f.fit_error, 1e-5);
+      EXPECT_NEAR(t->major_radius, 16.0, 1e-5);
+      EXPECT_NEAR(t->minor_radius, 3.0, 1e-5);
+      EXPECT_NEAR(t->center.norm(), 0.0, 1e-5);
+      EXPECT_NEAR(std::abs(t->axis.z()), 1.0, 1e-9);
+    }
+    EXPECT_EQ(tori, 1) << twin.parts[ring].name;
+  }
+  ContactOptions o;
+  o.clearance = 0.0;
+  const ConnectionGraph g = complete_assembly(twin, o);
+  EXPECT_EQ(g.links.size(), 16u);
+  EXPECT_EQ(g.find(inner, outer), nullptr);
+  for (int b = 0; b < 10; ++b) {
+    if (b == inner || b == outer) continue;
+    const Part& ball = twin.parts[b];
+    ASSERT_EQ(ball.faces.size(), 1u) << ball.name;
+    const auto* s = std::get_if<SphericalSurface>(&ball.faces[0].surface);
+    ASSERT_NE(s, nullptr) << ball.name;
+    EXPECT_TRUE(s->full);
+    EXPECT_NEAR(s->radius, 3.0, 1e-5);
+    EXPECT_NEAR(std::hypot(s->center.x(), s->center.y()), 16.0, 1e-5);
+    EXPECT_NEAR(s->center.z(), 0.0, 1e-5);
+    for (const auto& [ring, points] : {std::pair{inner, std::size_t{7}}, {outer, outer_points}}) {
+      const Link* l = g.find(ring, b);
+      ASSERT_NE(l, nullptr) << ball.name << " / " << twin.parts[ring].name;
+      ASSERT_EQ(l->contacts.size(), 1u);
+      const Contact& c = l->contacts[0];
+      EXPECT_EQ(c.type, ContactType::curved);
+      EXPECT_EQ(c.points.size(), points) << ball.name << " / " << twin.parts[ring].name;
+      for (const Vec3& p : c.points) EXPECT_NEAR((p - s->center).norm(), 3.0, 1e-5);
+    }
+  }
+}
+
+TEST(StlTwinBearing, GroovesAreToriAndEveryBallTouchesBothRings) {
+  expect_bearing_twin("bearing.grasp.json", 7);
+  expect_bearing_twin("bearing-angular.grasp.json", 4);
 }
 
 class StlTwinPlan : public testing::TestWithParam<const char*> {};
@@ -93,8 +171,8 @@ INSTANTIATE_TEST_SUITE_P(Products, StlTwinPlan,
 INSTANTIATE_TEST_SUITE_P(Products, StlTwin,
                          testing::Values("simple.grasp.json", "crate.grasp.json",
                                          "clevis.grasp.json", "doorbell.grasp.json",
-                                         "friction-tester.grasp.json",
-                                         "transmission-11.grasp.json"),
+                                         "friction-tester.grasp.json", "transmission-11.grasp.json",
+                                         "bearing.grasp.json", "bearing-angular.grasp.json"),
                          [](const testing::TestParamInfo<const char*>& param) {
                            std::string n = param.param;
                            n = n.substr(0, n.find('.'));
