@@ -113,6 +113,18 @@ std::optional<Revolution> revolution_of(const Surface& surface) {
   return s;
 }
 
+// The length tolerance for comparing the radii, centres and axes of two faces: L plus the fit
+// errors of faces fitted to mesh facets (fit_curved_faces; 0 for exact faces), as the cylinder
+// rules allow (docs/tolerances.md).
+double fit_slack(const RuleContext& c, int face_a, int face_b) {
+  return c.tolerance + c.a.part->faces[face_a].fit_error + c.b.part->faces[face_b].fit_error;
+}
+
+// The same for a ball's face and another face, `a_is_ball` saying which part holds the ball.
+double ball_slack(const RuleContext& c, int face_ball, int face_other, bool a_is_ball) {
+  return a_is_ball ? fit_slack(c, face_ball, face_other) : fit_slack(c, face_other, face_ball);
+}
+
 // Whether p lies within `slack` of one of the face's triangles.
 bool on_face(const Part& part, int face, const Vec3& p, double slack) {
   const TriangleMesh& m = part.mesh;
@@ -156,14 +168,16 @@ void emit(const RuleContext& c, int face_ball, int face_other, bool a_is_ball,
 // Ball (center, rho) against a cylinder, cone or torus face.
 void ball_revolution(const RuleContext& c, int face_ball, int face_other, bool a_is_ball,
                      const SphericalSurface& ball, const Revolution& s, std::vector<Contact>& out) {
-  const double tol = c.tolerance;
+  const double tol = ball_slack(c, face_ball, face_other, a_is_ball);
   const Vec3 d = ball.center - s.origin;
   const double z = s.axis.dot(d);
   const Vec3 w = d - z * s.axis;
   const double r = w.norm();
   const bool on_axis = r <= tol;
   const Vec3 e2 = s.axis.cross(s.ref);
-  const auto meridian = [&](double theta) { return std::cos(theta) * s.ref + std::sin(theta) * e2; };
+  const auto meridian = [&](double theta) {
+    return std::cos(theta) * s.ref + std::sin(theta) * e2;
+  };
   const auto point_at = [&](const Vec3& e, double fr, double fz) {
     return Vec3(s.origin + fz * s.axis + fr * e);
   };
@@ -202,7 +216,7 @@ void ball_revolution(const RuleContext& c, int face_ball, int face_other, bool a
 void ball_sphere(const RuleContext& c, int face_ball, int face_other, bool a_is_ball,
                  const SphericalSurface& ball, const SphericalSurface& other,
                  std::vector<Contact>& out) {
-  const double tol = c.tolerance;
+  const double tol = ball_slack(c, face_ball, face_other, a_is_ball);
   const Vec3 d = other.center - ball.center;
   const double dist = d.norm();
   std::vector<Sample> samples;
@@ -266,7 +280,7 @@ bool coaxial(const Revolution& x, const Vec3& point, const Vec3& axis, double to
 void coaxial_contact(const RuleContext& c, int face_a, int face_b, std::vector<Contact>& out) {
   const Surface& sa = c.a.part->faces[face_a].surface;
   const Surface& sb = c.b.part->faces[face_b].surface;
-  const double tol = c.tolerance;
+  const double tol = fit_slack(c, face_a, face_b);
   // A torus (an O-ring, a fillet) on a plane ⟂ its axis or in a coaxial bore / on a shaft.
   const auto torus_with = [&](const ToroidalSurface& t, const Surface& other, int face_t,
                               int face_o, bool a_is_torus) {
@@ -312,7 +326,7 @@ void coaxial_contact(const RuleContext& c, int face_a, int face_b, std::vector<C
   if ((ka->apex - kb->apex).norm() > tol) return;
   if (std::abs(ka->half_angle - kb->half_angle) > c.angular_tolerance) return;
   const double t0 = std::max(ka->t_min, kb->t_min), t1 = std::min(ka->t_max, kb->t_max);
-  if (t1 - t0 <= tol) return;
+  if (t1 - t0 <= c.tolerance) return;
   const std::optional<Revolution> rb = revolution_of(sb);
   const double sa_ = std::sin(rb->half_angle), ca = std::cos(rb->half_angle);
   const double sign = kb->convex ? 1.0 : -1.0;  // b's outward normal (sign·cos α, −sign·sin α)

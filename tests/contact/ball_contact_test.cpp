@@ -7,10 +7,12 @@
 #include <numbers>
 #include <string>
 
+#include "contact/contact_test_util.h"
 #include "grasp/contact/connection_graph.h"
 #include "grasp/io/load.h"
 #include "grasp/motion/local_freedom.h"
 #include "support/files.h"
+#include "support/solids.h"
 
 namespace grasp {
 namespace {
@@ -49,7 +51,8 @@ const std::string kBall5 = R"({"name": "ball", "shape": {"type": "sphere", "radi
 TEST(BallContact, BallInABoreOfItsRadiusTouchesAlongARing) {
   const Assembly a = load(R"({"name": "block", "shape": {"type": "difference", "of": [
       {"type": "box", "size": [40, 40, 20], "translation": [-20, -20, 0]},
-      {"type": "cylinder", "radius": 5, "height": 20}]}}, )" + kBall5);
+      {"type": "cylinder", "radius": 5, "height": 20}]}}, )" +
+                          kBall5);
   const ConnectionGraph g = complete_assembly(a);
   const Contact* c = curved(g, 0, 1);
   ASSERT_NE(c, nullptr);
@@ -163,6 +166,43 @@ TEST(BallContact, BallInAConformalGrooveTouchesAlongAnArc) {
 // 3 − 2.5 from the tube's centre (16, 0, 0), so it touches the groove at the one point where the
 // line from the tube's centre through the ball's meets the tube: (13, 0, 0), normal +x. A ball of
 // radius 2.5 centred at (16, 0, 0) touches nothing (0.5 from the groove all round).
+// Mesh-only parts: a faceted inner ring (make_grooved_ring: groove of centre circle 16 and tube
+// 3 about z, 48 × 8 facets, fitted exactly) and a UV ball centred on the groove's centre circle
+// at (16, 0, 0) whose vertices alternate between radii 3 − δ/2 + δ and 3 − δ/2 − δ (δ = 0.001,
+// under a tenth of its chord height 3 (1 − cos(π/16)) ≈ 0.058): fitted radius 3 − δ/2, fit error
+// δ. The radii differ by δ/2 = 5e-4, more than the length tolerance (1e-6 of the diagonal, about
+// 4e-5) but within it plus the fit error: the ball sits in the groove conformally and touches it
+// at the 7 samples every 15° of φ in [131.8°, 228.2°], as in the exact bearing. With the fit
+// error cleared the radii are too far apart, and the ball touches nothing.
+TEST(BallContact, FittedBallInAFittedGrooveIsComparedWithinTheFitErrors) {
+  const double delta = 1e-3;
+  Part ring = test::make_grooved_ring(48, 8, Vec3::Zero(), Vec3::UnitZ());
+  Part ball = test::make_ball("ball", Vec3(16, 0, 0), 3.0, 16, /*analytic=*/false);
+  for (std::size_t i = 0; i < ball.mesh.vertices.size(); ++i) {
+    Vec3& v = ball.mesh.vertices[i];
+    const Vec3 dir = (v - Vec3(16, 0, 0)).normalized();
+    v = Vec3(16, 0, 0) + (3.0 - 0.5 * delta + (i % 2 == 0 ? delta : -delta)) * dir;
+  }
+  ball = test::as_mesh(std::move(ball));
+  const double tol = 1e-6 * test::make_assembly({ring, ball}).bounding_box().diagonal();
+  ASSERT_EQ(fit_curved_faces(ring, tol), 4);
+  ASSERT_EQ(fit_curved_faces(ball, tol), 1);
+  ASSERT_EQ(ball.faces.size(), 1u);
+  const auto* s = std::get_if<SphericalSurface>(&ball.faces[0].surface);
+  ASSERT_NE(s, nullptr);
+  EXPECT_NEAR(s->radius, 3.0 - 0.5 * delta, 0.1 * delta);
+  EXPECT_NEAR(ball.faces[0].fit_error, delta, 0.1 * delta);
+  const ConnectionGraph g = test::graph_of({ring, ball});
+  const Contact* c = curved(g, 0, 1);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->surfaces[0], SurfaceType::torus);
+  EXPECT_EQ(c->surfaces[1], SurfaceType::sphere);
+  ASSERT_EQ(c->points.size(), 7u);
+  for (const Vec3& p : c->points) EXPECT_NEAR((p - Vec3(16, 0, 0)).norm(), 3.0, delta);
+  for (AnalyticFace& f : ball.faces) f.fit_error = 0.0;
+  EXPECT_EQ(curved(test::graph_of({ring, ball}), 0, 1), nullptr);
+}
+
 TEST(BallContact, SmallerBallInTheGrooveTouchesAtItsBottom) {
   const std::string race = R"({"name": "race", "shape": {"type": "difference", "of": [
       {"type": "revolve", "points": [[10, -4], [14, -4], [14, 4], [10, 4]]},
@@ -205,7 +245,8 @@ TEST(BallContact, BallInASocketOfItsRadiusTouchesTheWholeFace) {
   const auto model = [](double socket) {
     return load(R"({"name": "block", "shape": {"type": "difference", "of": [
         {"type": "box", "size": [40, 40, 10], "translation": [-20, -20, 0]},
-        {"type": "sphere", "radius": )" + std::to_string(socket) +
+        {"type": "sphere", "radius": )" +
+                std::to_string(socket) +
                 R"(, "translation": [0, 0, 10]}]}},
         {"name": "ball", "shape": {"type": "sphere", "radius": 5, "translation": [0, 0, 10]}})");
   };
@@ -237,7 +278,8 @@ TEST(CoaxialContact, ORingOnAPlateTouchesAlongItsCentreCircle) {
     return load(R"({"name": "plate", "shape": {"type": "box", "size": [40, 40, 5],
         "translation": [-20, -20, -5]}},
         {"name": "ring", "shape": {"type": "torus", "major_radius": 10, "minor_radius": 2,
-        "translation": [0, 0, )" + std::to_string(z) + "]}}");
+        "translation": [0, 0, )" +
+                std::to_string(z) + "]}}");
   };
   const Assembly a = model(2.0);
   const ConnectionGraph g = complete_assembly(a);
@@ -264,7 +306,8 @@ TEST(CoaxialContact, ORingInABoreAndOnAShaft) {
   const auto bore = [](double r) {
     return load(R"({"name": "block", "shape": {"type": "difference", "of": [
         {"type": "box", "size": [40, 40, 20], "translation": [-20, -20, 0]},
-        {"type": "cylinder", "radius": )" + std::to_string(r) + R"(, "height": 20}]}},
+        {"type": "cylinder", "radius": )" +
+                std::to_string(r) + R"(, "height": 20}]}},
         {"name": "ring", "shape": {"type": "torus", "major_radius": 10, "minor_radius": 2,
         "translation": [0, 0, 10]}})");
   };

@@ -256,42 +256,9 @@ TEST(CurvedFacets, FullTorusIsOneTorus) {
   EXPECT_LE(p.mesh_deflection, 25.0 * (1 - std::cos(kPi / 36)) + 5.0 * (1 - std::cos(kPi / 18)));
 }
 
-// A bearing's inner ring: the profile 10 ≤ r ≤ 14, |z| ≤ 5, less the groove — the torus of centre
-// circle 16 and tube 3 — where it reaches r < 14: the tube's angles φ (from the outward radial
-// direction towards +axis) with 16 + 3 cos φ ≤ 14, cos φ ≤ −2/3, split into `tube_steps`. The
-// ring is revolved about `axis` through `centre` with `segments` facets per turn.
-Part grooved_ring(int segments, int tube_steps, const Vec3& centre, const Vec3& axis) {
-  const double phi0 = std::acos(-2.0 / 3.0);  // 131.8°
-  std::vector<std::pair<double, double>> profile = {{10, -5}, {14, -5}};
-  for (int k = 0; k <= tube_steps; ++k) {  // from φ = 2π − φ0 (below) back to φ0 (above)
-    const double phi = 2 * kPi - phi0 - (2 * kPi - 2 * phi0) * k / tube_steps;
-    profile.emplace_back(16 + 3 * std::cos(phi), 3 * std::sin(phi));
-  }
-  profile.emplace_back(14, 5);
-  profile.emplace_back(10, 5);
-  const Vec3 a = axis.normalized();
-  const Vec3 e1 = any_perpendicular(a).normalized(), e2 = a.cross(e1);
-  std::vector<Vec3> v;
-  const int n = segments, m = static_cast<int>(profile.size());
-  for (int j = 0; j < n; ++j) {
-    const double th = 2 * kPi * j / n;
-    for (const auto& [r, z] : profile)
-      v.push_back(centre + r * (std::cos(th) * e1 + std::sin(th) * e2) + z * a);
-  }
-  std::vector<std::vector<int>> faces;
-  for (int j = 0; j < n; ++j) {
-    const int j1 = (j + 1) % n;
-    for (int k = 0; k < m; ++k) {
-      const int k1 = (k + 1) % m;
-      faces.push_back({j * m + k, j1 * m + k, j1 * m + k1, j * m + k1});
-    }
-  }
-  return test::make_polyhedron("inner ring", v, faces);
-}
-
 TEST(CurvedFacets, BearingGrooveOnATiltedAxisIsAConcaveTorus) {
   const Vec3 axis = Vec3(1, 2, 3).normalized(), centre(5, -3, 7);
-  Part p = grooved_ring(48, 8, centre, axis);  // 7.5° and 12.05° between facets
+  Part p = test::make_grooved_ring(48, 8, centre, axis);  // 7.5° and 12.05° between facets
   // The bore, the two lands at r = 14 and the groove; the flat ends stay planar.
   EXPECT_EQ(fit_curved_faces(p, kTol), 4);
   const auto tori = faces_of<ToroidalSurface>(p);
@@ -320,7 +287,7 @@ TEST(CurvedFacets, BearingGrooveOnATiltedAxisIsAConcaveTorus) {
 TEST(CurvedFacets, FloatRoundedGrooveIsStillATorus) {
   // Coordinates rounded to float as in a binary STL, the ring 100 from the origin: a scatter of
   // a few 1e-6, under the acceptance bound max(L, h/10) with h ≥ 0.017.
-  Part p = grooved_ring(48, 8, Vec3(100, 50, 20), Vec3::UnitZ());
+  Part p = test::make_grooved_ring(48, 8, Vec3(100, 50, 20), Vec3::UnitZ());
   for (Vec3& v : p.mesh.vertices) v = v.cast<float>().cast<double>();
   p = test::as_mesh(std::move(p), 1e-5);
   EXPECT_EQ(fit_curved_faces(p, 1e-5), 4);

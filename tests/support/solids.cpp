@@ -1,8 +1,8 @@
-#include <cstdint>
 #include "support/solids.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "grasp/io/load.h"
@@ -282,6 +282,36 @@ Part make_polyhedron(const std::string& name, const std::vector<Vec3>& vertices,
     for (auto& t : tris) std::swap(t[1], t[2]);
   }
   return as_mesh(std::move(part));
+}
+
+Part make_grooved_ring(int segments, int tube_steps, const Vec3& centre, const Vec3& axis) {
+  const double phi0 = std::acos(-2.0 / 3.0);  // 131.8°
+  std::vector<std::pair<double, double>> profile = {{10, -5}, {14, -5}};
+  for (int k = 0; k <= tube_steps; ++k) {  // from φ = 2π − φ0 (below) back to φ0 (above)
+    const double phi =
+        2 * std::numbers::pi - phi0 - (2 * std::numbers::pi - 2 * phi0) * k / tube_steps;
+    profile.emplace_back(16 + 3 * std::cos(phi), 3 * std::sin(phi));
+  }
+  profile.emplace_back(14, 5);
+  profile.emplace_back(10, 5);
+  const Vec3 a = axis.normalized();
+  const Vec3 e1 = any_perpendicular(a).normalized(), e2 = a.cross(e1);
+  std::vector<Vec3> v;
+  const int n = segments, m = static_cast<int>(profile.size());
+  for (int j = 0; j < n; ++j) {
+    const double th = 2 * std::numbers::pi * j / n;
+    for (const auto& [r, z] : profile)
+      v.push_back(centre + r * (std::cos(th) * e1 + std::sin(th) * e2) + z * a);
+  }
+  std::vector<std::vector<int>> faces;
+  for (int j = 0; j < n; ++j) {
+    const int j1 = (j + 1) % n;
+    for (int k = 0; k < m; ++k) {
+      const int k1 = (k + 1) % m;
+      faces.push_back({j * m + k, j1 * m + k, j1 * m + k1, j * m + k1});
+    }
+  }
+  return make_polyhedron("inner ring", v, faces);
 }
 
 Assembly make_assembly(std::vector<Part> parts) {

@@ -46,6 +46,12 @@ Part make_ball(const std::string& name, const Vec3& center, double radius, int r
 Part make_polyhedron(const std::string& name, const std::vector<Vec3>& vertices,
                      const std::vector<std::vector<int>>& faces);
 
+// A bearing's inner ring as a bare mesh: the profile 10 ≤ r ≤ 14, |z| ≤ 5 less the groove — the
+// torus of centre circle 16 and tube 3 — where it reaches r < 14, i.e. the tube's angles φ (from
+// the outward radial direction towards +axis) with cos φ ≤ −2/3, split into `tube_steps`;
+// revolved about `axis` through `centre` with `segments` facets per turn (planar quads).
+Part make_grooved_ring(int segments, int tube_steps, const Vec3& centre, const Vec3& axis);
+
 // Drops the analytic faces and derives planar faces from the facets, as for a mesh file.
 Part as_mesh(Part part, double tolerance = 1e-9);
 
