@@ -141,6 +141,7 @@ void expect_bearing_twin(const char* file, std::size_t outer_points) {
 
 TEST(StlTwinBearing, GroovesAreToriAndEveryBallTouchesBothRings) {
   expect_bearing_twin("bearing.grasp.json", 7);
+  if (kReduced) return;  // sanitizers: one bearing is enough (StlTwin still compares both)
   expect_bearing_twin("bearing-angular.grasp.json", 4);
 }
 
