@@ -325,9 +325,9 @@ TEST(CurvedFacets, CylinderAndSphereAreNoTori) {
 
 TEST(CurvedFacets, FreeformBumpIsNoTorus) {
   // A block 20 × 20 whose top is the elliptic bump z = 10 + 3 exp(−x²/100 − y²/25), 24 × 24
-  // quads each split in two: its facets turn gently (at most about 27° of slope), but the
-  // bump is no surface of revolution — its normals meet no common line — so the vertices stay
-  // far (about a tenth of its height) from every model's best fit.
+  // quads each split in two: its facets turn gently (slopes up to about 27°, one group), but the
+  // bump is no surface of revolution — its normals meet no common line — so its vertices stay
+  // farther than a tenth of the chord height from every model's best fit.
   const int n = 24;
   std::vector<Vec3> v;
   for (int i = 0; i <= n; ++i) {
