@@ -24,6 +24,7 @@ add_library(grasp::model ALIAS grasp_model)
 add_library(grasp_io
   io/load.cpp
   io/facets.cpp
+  io/mesh_repair.cpp
   io/curved_facets.cpp
   io/mesh_reader.cpp
   io/occt_shape.cpp

@@ -68,6 +68,10 @@ grasp_test(grasp_contact_tests
   contact/faceted_fit_test.cpp
   contact/stl_twins_test.cpp
 )
+# Mesh files as surface modellers write them: repair on load and the inside test it feeds.
+grasp_test(grasp_mesh_repair_tests
+  io/mesh_repair_test.cpp
+)
 grasp_test(grasp_report_tests
   report/plan_report_test.cpp
   report/plan_words_examples_test.cpp

@@ -31,6 +31,7 @@
 #include "grasp/geom/mesh.h"
 #include "grasp/io/load.h"
 #include "grasp/model/error.h"
+#include "io/detail/mesh_repair.h"
 #include "io/detail/readers.h"
 
 namespace grasp::detail {
@@ -40,8 +41,11 @@ namespace fs = std::filesystem;
 
 // Vertices closer than this fraction of the assembly's bounding-box diagonal are the same vertex
 // (mesh files repeat a vertex per face corner); faces are planar within kFaceTolerance.
+// Boundary vertices closer than kCrackTolerance (the default length tolerance, which the contact
+// rules would treat as coincident anyway) are welded across cracks by repair_mesh.
 constexpr double kWeldTolerance = 1e-9;
 constexpr double kFaceTolerance = 1e-6;
+constexpr double kCrackTolerance = 1e-6;
 
 struct RawPart {
   std::string name;
@@ -445,7 +449,8 @@ std::vector<RawPart> read_raw(const fs::path& path) {
   return read_with_assimp(path);
 }
 
-// Welds, validates and names the raw parts and derives their planar and curved faces.
+// Welds, repairs (mesh_repair.h), validates and names the raw parts and derives their planar and
+// curved faces.
 LoadResult finish(std::vector<RawPart> raw, const fs::path& source, std::string assembly_name,
                   std::optional<UpAxis> up, const LoadOptions& options,
                   std::vector<std::string> warnings) {
@@ -468,14 +473,22 @@ LoadResult finish(std::vector<RawPart> raw, const fs::path& source, std::string 
   assembly.name = std::move(assembly_name);
   assembly.source = file;
   assembly.up = up;
+  std::vector<MeshRepairs> repairs;
   for (RawPart& p : raw) {
     Part part;
     part.name = std::move(p.name);
     part.mesh = weld(p.mesh, kWeldTolerance * diagonal);  // also drops degenerate triangles
+    // Each part on its own: touching parts must stay apart, however close their vertices.
+    repairs.push_back(repair_mesh(part.mesh, kCrackTolerance * diagonal));
     assembly.parts.push_back(std::move(part));
   }
   for (const std::string& renaming : make_names_unique(assembly.parts)) {
     result.warnings.push_back(file + ": duplicate part name renamed " + renaming);
+  }
+  for (size_t i = 0; i < assembly.parts.size(); ++i) {
+    if (!repairs[i].any()) continue;
+    result.warnings.push_back(file + ": part '" + assembly.parts[i].name +
+                              "' repaired: " + describe(repairs[i]));
   }
   for (const Part& part : assembly.parts) validate_mesh_part(part, file, result.warnings);
   const double tolerance = kFaceTolerance * assembly.bounding_box().diagonal();
