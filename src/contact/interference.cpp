@@ -2,7 +2,7 @@
 //
 // Two tests, both local to where the parts' boxes overlap:
 //  - samples of each part's surface (vertices, edge midpoints, triangle centroids) that lie inside
-//    the other part (ray parity; five rays must agree for an open mesh) farther than the
+//    the other part (ray parity; the winding number for an open mesh) farther than the
 //    threshold from its surface: this finds a part sunk into, pushed through, or wholly inside
 //    another, and is exact at the sample points;
 //  - surfaces that cross transversally: a triangle pair whose common segment passes through the
@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <tuple>
 #include <vector>
@@ -127,21 +128,34 @@ bool odd_crossings(const detail::PartFeatures& f, const Vec3& p, const Vec3& dir
   return hits % 2 == 1;
 }
 
-// Is p inside the part? The directions are fixed and irrational-looking so that rays through
-// vertices and edges of axis-aligned models are unlikely, and spread over the sphere. A closed
-// mesh needs one ray. An open one (the loader skipped a B-rep face it could not mesh) lets a ray
-// out through the hole without crossing, which flips its parity: a point beside the part would
-// count as inside and invent an interference. So for an open mesh p is inside only when all
-// five rays say so; a hole then hides interference (the loader's open-mesh warning says it may
-// be missed) rather than inventing it.
+// Generalised winding number of the mesh about p (Jacobson, Kavan and Sorkine-Hornung 2013): the
+// signed solid angles of the triangles (Van Oosterom and Strackee's formula) summed over 4π. It
+// is 1 inside and 0 outside a closed, outward-oriented mesh, and varies smoothly where a mesh
+// has holes, so that an open mesh is judged like the solid it depicts. O(T) per point.
+double winding_number(const TriangleMesh& m, const Vec3& p) {
+  double sum = 0.0;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const int i = static_cast<int>(t);
+    const Vec3 a = m.corner(i, 0) - p, b = m.corner(i, 1) - p, c = m.corner(i, 2) - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    const double det = a.dot(b.cross(c));
+    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    sum += std::atan2(det, den);  // half the solid angle
+  }
+  return sum / (2.0 * std::numbers::pi);
+}
+
+// Is p inside the part? A closed manifold mesh answers by ray parity along one fixed direction,
+// irrational-looking so that rays through vertices and edges of axis-aligned models are
+// unlikely. An open or non-manifold one (the loader skipped a B-rep face it could not mesh, or a
+// mesh file stayed open after repair) would let a ray out through a hole without crossing, so it
+// pays for the winding number instead: inside when above one half. The callers ask only about
+// points farther than the threshold from the surface, where the winding number is well away
+// from its jumps.
 bool inside(const detail::PartFeatures& f, const Vec3& p) {
-  static const std::array<Vec3, 5> directions = {
-      Vec3(0.5773, 0.6151, 0.5372).normalized(), Vec3(-0.6011, 0.5517, -0.5782).normalized(),
-      Vec3(0.5639, -0.5904, -0.5771).normalized(), Vec3(-0.5823, -0.5698, 0.5798).normalized(),
-      Vec3(0.0917, -0.0619, -0.9938).normalized()};
-  if (f.topology.border_edges() == 0) return odd_crossings(f, p, directions[0]);
-  return std::all_of(directions.begin(), directions.end(),
-                     [&](const Vec3& dir) { return odd_crossings(f, p, dir); });
+  static const Vec3 direction = Vec3(0.5773, 0.6151, 0.5372).normalized();
+  if (f.topology.closed()) return odd_crossings(f, p, direction);
+  return winding_number(f.part->mesh, p) > 0.5;
 }
 
 double distance_to_triangle(const TriangleMesh& m, int i, const Vec3& p) {
