@@ -14,6 +14,7 @@ add_library(grasp_test_support STATIC
   support/motion_check.cpp
   support/cad_files.cpp
   support/broken_faces.cpp
+  support/soup.cpp
 )
 target_include_directories(grasp_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(grasp_test_support PUBLIC grasp::core GTest::gtest)
@@ -71,6 +72,7 @@ grasp_test(grasp_contact_tests
 # Mesh files as surface modellers write them: repair on load and the inside test it feeds.
 grasp_test(grasp_mesh_repair_tests
   io/mesh_repair_test.cpp
+  contact/soup_interference_test.cpp
 )
 grasp_test(grasp_report_tests
   report/plan_report_test.cpp
