@@ -80,8 +80,8 @@ void validate_mesh_part(const Part& part, const std::string& source,
   if (topo.border_edges() > 0) {
     warnings.push_back(source + ": part '" + part.name + "' is an open mesh (" +
                        std::to_string(topo.border_edges()) +
-                       " border edges); contacts are found, interference and containment may be "
-                       "missed");
+                       " border edges); contacts are found, interference is judged as if its holes "
+                       "were closed");
   }
 }
 

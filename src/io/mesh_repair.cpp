@@ -22,35 +22,47 @@ namespace grasp::detail {
 namespace {
 
 // Drops triangles on the same three vertices as an earlier one; counts them by orientation.
-void drop_duplicates(TriangleMesh& mesh, MeshRepairs& repairs) {
+// twinned[t] (kept in step with the triangles) marks a triangle whose reverse was dropped.
+void drop_duplicates(TriangleMesh& mesh, std::vector<char>& twinned, MeshRepairs& repairs) {
   // Key: the vertices sorted; value: whether the first triangle runs lo → mid → hi (up to
   // rotation), i.e. its orientation.
-  std::map<std::array<int, 3>, bool> seen;
+  std::map<std::array<int, 3>, std::pair<bool, int>> seen;  // → (orientation, kept index)
   std::vector<std::array<int, 3>> kept;
+  std::vector<char> kept_twinned;
   kept.reserve(mesh.triangles.size());
-  for (const auto& t : mesh.triangles) {
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    const auto& t = mesh.triangles[i];
     std::array<int, 3> key = t;
     std::sort(key.begin(), key.end());
     // Rotated so that the smallest index comes first, the triangle is even when the middle one
     // follows.
     const int first = static_cast<int>(std::min_element(t.begin(), t.end()) - t.begin());
     const bool even = t[(first + 1) % 3] == key[1];
-    const auto [it, fresh] = seen.emplace(key, even);
+    const auto [it, fresh] = seen.emplace(key, std::make_pair(even, static_cast<int>(kept.size())));
     if (fresh) {
       kept.push_back(t);
-    } else if (it->second == even) {
+      kept_twinned.push_back(twinned[i]);
+    } else if (it->second.first == even) {
       ++repairs.exact_duplicates;
     } else {
       ++repairs.back_to_back;
+      kept_twinned[it->second.second] = 1;
     }
   }
   mesh.triangles = std::move(kept);
+  twinned = std::move(kept_twinned);
 }
 
-void drop_collapsed(TriangleMesh& mesh) {
-  std::erase_if(mesh.triangles, [](const std::array<int, 3>& t) {
-    return t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
-  });
+void drop_collapsed(TriangleMesh& mesh, std::vector<char>& twinned) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    const auto& t = mesh.triangles[i];
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+    mesh.triangles[n] = t;
+    twinned[n++] = twinned[i];
+  }
+  mesh.triangles.resize(n);
+  twinned.resize(n);
 }
 
 std::vector<bool> boundary_vertices(const TriangleMesh& mesh, const MeshTopology& topology) {
@@ -63,7 +75,7 @@ std::vector<bool> boundary_vertices(const TriangleMesh& mesh, const MeshTopology
 
 // Each boundary vertex joins the first earlier boundary vertex within d that has not itself
 // joined another (grid cells of size d, as weld() does), so no vertex moves farther than d.
-int merge_boundary_vertices(TriangleMesh& mesh, double d) {
+int merge_boundary_vertices(TriangleMesh& mesh, std::vector<char>& twinned, double d) {
   const std::vector<bool> on_boundary = boundary_vertices(mesh, MeshTopology(mesh));
   std::vector<int> remap(mesh.vertices.size());
   std::map<std::tuple<long long, long long, long long>, std::vector<int>> grid;
@@ -100,7 +112,7 @@ int merge_boundary_vertices(TriangleMesh& mesh, double d) {
   for (auto& t : mesh.triangles) {
     for (int& v : t) v = remap[v];
   }
-  drop_collapsed(mesh);
+  drop_collapsed(mesh, twinned);
   return merged;
 }
 
@@ -108,7 +120,7 @@ int merge_boundary_vertices(TriangleMesh& mesh, double d) {
 // (farther than d from both its ends) are inserted into that edge: the triangle becomes a fan
 // from its opposite corner. One edge per triangle and one edge per vertex in each pass; passes
 // repeat until nothing is inserted.
-int insert_t_junctions(TriangleMesh& mesh, double d) {
+int insert_t_junctions(TriangleMesh& mesh, std::vector<char>& twinned, double d) {
   int inserted = 0;
   for (int pass = 0; pass < 16; ++pass) {
     const MeshTopology topology(mesh);
@@ -160,12 +172,14 @@ int insert_t_junctions(TriangleMesh& mesh, double d) {
     }
     if (splits.empty()) break;
     std::vector<std::array<int, 3>> out;
+    std::vector<char> out_twinned;
     out.reserve(mesh.triangles.size() + 2 * splits.size());
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
       const auto& tri = mesh.triangles[t];
       const int slot = split_slot[t];
       if (slot < 0) {
         out.push_back(tri);
+        out_twinned.push_back(twinned[t]);
         continue;
       }
       auto& along = splits[{static_cast<int>(t), slot}];
@@ -174,14 +188,79 @@ int insert_t_junctions(TriangleMesh& mesh, double d) {
       int prev = tri[slot];
       for (const auto& [s, v] : along) {
         out.push_back({prev, v, apex});
+        out_twinned.push_back(twinned[t]);
         prev = v;
         ++inserted;
       }
       out.push_back({prev, tri[(slot + 1) % 3], apex});
+      out_twinned.push_back(twinned[t]);
     }
     mesh.triangles = std::move(out);
+    twinned = std::move(out_twinned);
   }
   return inserted;
+}
+
+// Two closed shells touching face to face in one part (two cubes stacked) share that face front
+// and back; step 1 kept one side, a wall inside the union on non-manifold edges. A connected set
+// of such kept triangles is dropped when the edges it touches then have fewer problems (border
+// or non-manifold) than before and none of them is a border edge; on a double-sided export the
+// kept side closes the surface (or is a sheet with a border), so it stays. Returns the number
+// of triangles dropped.
+int drop_walls(TriangleMesh& mesh, std::vector<char>& twinned) {
+  const int nt = static_cast<int>(mesh.triangles.size());
+  const MeshTopology topology(mesh);
+  const auto& edges = topology.edges();
+  auto count = [](const MeshTopology::Edge& e) { return (e.t1 < 0 ? 1 : 2) + e.extra; };
+  auto problem = [](int n) { return n == 1 || n > 2; };
+  // Triangles on each edge, for walking the clusters (MeshTopology keeps only two of them).
+  std::vector<std::vector<int>> on_edge(edges.size());
+  for (int t = 0; t < nt; ++t) {
+    if (!twinned[t]) continue;
+    for (const int e : topology.triangle_edges(t)) on_edge[e].push_back(t);
+  }
+  std::vector<char> seen(nt, 0), drop(nt, 0);
+  int dropped = 0;
+  for (int seed = 0; seed < nt; ++seed) {
+    if (!twinned[seed] || seen[seed]) continue;
+    std::vector<int> cluster = {seed};
+    seen[seed] = 1;
+    for (std::size_t i = 0; i < cluster.size(); ++i) {
+      for (const int e : topology.triangle_edges(cluster[i])) {
+        for (const int u : on_edge[e]) {
+          if (!seen[u]) {
+            seen[u] = 1;
+            cluster.push_back(u);
+          }
+        }
+      }
+    }
+    std::map<int, int> removed;  // edge → cluster triangles on it
+    for (const int t : cluster) {
+      for (const int e : topology.triangle_edges(t)) ++removed[e];
+    }
+    // A wall ends on non-manifold edges; a set with a border edge is a sheet, kept.
+    int before = 0, after = 0;
+    bool sheet = false;
+    for (const auto& [e, k] : removed) {
+      sheet = sheet || count(edges[e]) == 1;
+      before += problem(count(edges[e])) ? 1 : 0;
+      after += problem(count(edges[e]) - k) ? 1 : 0;
+    }
+    if (sheet || after >= before) continue;
+    for (const int t : cluster) drop[t] = 1;
+    dropped += static_cast<int>(cluster.size());
+  }
+  if (dropped == 0) return 0;
+  std::size_t n = 0;
+  for (int t = 0; t < nt; ++t) {
+    if (drop[t]) continue;
+    mesh.triangles[n] = mesh.triangles[t];
+    twinned[n++] = twinned[t];
+  }
+  mesh.triangles.resize(n);
+  twinned.resize(n);
+  return dropped;
 }
 
 // +1 when triangle t runs from a to b, -1 when from b to a.
@@ -341,16 +420,16 @@ void drop_unused_vertices(TriangleMesh& mesh) {
 
 MeshRepairs repair_mesh(TriangleMesh& mesh, double crack_distance) {
   MeshRepairs repairs;
-  drop_collapsed(mesh);
-  drop_duplicates(mesh, repairs);
+  std::vector<char> twinned(mesh.triangles.size(), 0);
+  drop_collapsed(mesh, twinned);
+  drop_duplicates(mesh, twinned, repairs);
   if (crack_distance > 0.0) {
-    repairs.cracks_welded = merge_boundary_vertices(mesh, crack_distance);
-    repairs.cracks_welded += insert_t_junctions(mesh, crack_distance);
-    if (repairs.cracks_welded > 0) {
-      drop_duplicates(mesh, repairs);
-      drop_unused_vertices(mesh);
-    }
+    repairs.cracks_welded = merge_boundary_vertices(mesh, twinned, crack_distance);
+    repairs.cracks_welded += insert_t_junctions(mesh, twinned, crack_distance);
+    if (repairs.cracks_welded > 0) drop_duplicates(mesh, twinned, repairs);
   }
+  repairs.walls = drop_walls(mesh, twinned);
+  if (repairs.cracks_welded > 0 || repairs.walls > 0) drop_unused_vertices(mesh);
   repairs.flipped = orient(mesh);
   return repairs;
 }
@@ -365,6 +444,8 @@ std::string describe(const MeshRepairs& repairs) {
   add(repairs.back_to_back, " back-to-back duplicate face dropped",
       " back-to-back duplicate faces dropped");
   add(repairs.exact_duplicates, " duplicate face dropped", " duplicate faces dropped");
+  add(repairs.walls, " face between touching shells dropped",
+      " faces between touching shells dropped");
   add(repairs.cracks_welded, " crack vertex welded", " crack vertices welded");
   add(repairs.flipped, " face flipped", " faces flipped");
   return out;

@@ -365,12 +365,20 @@ TEST(MeshReader, DirectoryGivesOnePartPerFileInNameOrder) {
   const LoadResult r = load_assembly(kMeshDir + "dir");
   EXPECT_EQ(r.assembly.name, "dir");
   ASSERT_EQ(names(r.assembly), (std::vector<std::string>{"alpha", "beta", "gamma"}));
-  EXPECT_EQ(r.assembly.parts[0].mesh.triangles.size(), 24u);  // two objects, one file
+  // Two objects, one file: two unit cubes stacked, 24 triangles, whose common square is written
+  // front and back. The repair on load drops both sides (2 + 2 triangles): one 1 × 1 × 2 solid.
+  EXPECT_EQ(r.assembly.parts[0].mesh.triangles.size(), 20u);
+  EXPECT_TRUE(closed(r.assembly.parts[0]));
+  EXPECT_NEAR(r.assembly.parts[0].mesh.volume(), 2.0, 1e-12);
   expect_box(r.assembly.parts[0].mesh.bounding_box(), {0, 0, 0}, {1, 1, 2});
   expect_box(r.assembly.parts[1].mesh.bounding_box(), {1, 0, 0}, {2, 1, 1});
   expect_box(r.assembly.parts[2].mesh.bounding_box(), {2, 0, 0}, {3, 1, 1});
-  ASSERT_EQ(r.warnings.size(), 1u);
+  ASSERT_EQ(r.warnings.size(), 2u);
   EXPECT_NE(r.warnings[0].find("notes.txt"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[1].find("part 'alpha' repaired: 2 back-to-back duplicate faces dropped, 2 "
+                               "faces between touching shells dropped"),
+            std::string::npos)
+      << r.warnings[1];
   // A trailing slash names the assembly the same way.
   EXPECT_EQ(load_assembly(kMeshDir + "dir/").assembly.name, "dir");
 }

@@ -109,6 +109,42 @@ TEST(MeshRepair, CavityFacesInward) {
   EXPECT_NEAR(m.volume(), 26.0, 1e-12);
 }
 
+TEST(MeshRepair, FaceBetweenStackedCubesIsDroppedBothSides) {
+  // Two unit cubes stacked in one part: the lower's top and the upper's bottom are the same
+  // square reversed. One side is a duplicate; the other would be a wall on the square's four
+  // edges (three triangles each), so it goes too: the union, 2 × 1 × 1, is closed.
+  TriangleMesh m = test::make_box("lower", {0, 0, 0}, {1, 1, 1}, false).mesh;
+  m.append(test::make_box("upper", {0, 0, 1}, {1, 1, 2}, false).mesh);
+  m = weld(m, 1e-9);
+  ASSERT_EQ(m.triangles.size(), 24u);
+  const MeshRepairs r = repair_mesh(m, 1e-3);
+  EXPECT_EQ(r.back_to_back, 2);
+  EXPECT_EQ(r.walls, 2);
+  EXPECT_EQ(r.flipped, 0);
+  EXPECT_EQ(m.triangles.size(), 20u);
+  EXPECT_TRUE(MeshTopology(m).closed());
+  EXPECT_NEAR(m.volume(), 2.0, 1e-12);
+  EXPECT_EQ(describe(r),
+            "2 back-to-back duplicate faces dropped, 2 faces between touching shells dropped");
+}
+
+TEST(MeshRepair, DoubleSidedBoxKeepsOneSide) {
+  // Every triangle of a box also written reversed: the kept sides close the box, so none is a
+  // wall; 12 duplicates dropped, the box back as it was.
+  TriangleMesh m = test::make_box("b", {0, 0, 0}, {2, 3, 4}, false).mesh;
+  const std::size_t n = m.triangles.size();
+  for (std::size_t t = 0; t < n; ++t) {
+    const auto& tri = m.triangles[t];
+    m.triangles.push_back({tri[0], tri[2], tri[1]});
+  }
+  const MeshRepairs r = repair_mesh(m, 1e-3);
+  EXPECT_EQ(r.back_to_back, 12);
+  EXPECT_EQ(r.walls, 0);
+  EXPECT_EQ(r.flipped, 0);
+  EXPECT_TRUE(MeshTopology(m).closed());
+  EXPECT_NEAR(m.volume(), 24.0, 1e-12);
+}
+
 TEST(MeshRepair, ClosedOutwardMeshIsLeftAlone) {
   const TriangleMesh before = test::make_box("b", {0, 0, 0}, {2, 3, 4}, false).mesh;
   TriangleMesh m = before;
