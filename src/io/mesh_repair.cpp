@@ -1,10 +1,11 @@
 // Mesh repair on load (docs/design.md, "Mesh repair on load"). Surface modellers export every
 // face twice, front and back, and write the vertices of each face separately, so that rounding
 // leaves the seams between faces open by a hair. Ray parity then sees two crossings per face and
-// calls every point outside; the contact rules see pairs of coincident, opposed facets. Three
+// calls every point outside; the contact rules see pairs of coincident, opposed facets. Four
 // steps, each local and deterministic (triangles and vertices are visited in index order):
-// duplicate triangles are dropped, boundary vertices within the crack distance are welded, and
-// each connected piece is oriented consistently and outward. Cost O(T log T) for T triangles,
+// duplicate triangles are dropped, boundary vertices within the crack distance are welded, faces
+// shared by two touching shells are dropped, and each connected piece is oriented consistently
+// and outward. Cost O(T log T) for T triangles,
 // plus, for meshes of several closed pieces, one ray test per pair of nested piece boxes.
 #include "io/detail/mesh_repair.h"
 

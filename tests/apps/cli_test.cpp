@@ -20,6 +20,7 @@
 
 #include "support/cad_files.h"
 #include "support/files.h"
+#include "support/soup.h"
 
 extern char** environ;
 
@@ -307,6 +308,21 @@ TEST(CliWarnings, OpenMeshWarnsAndSucceeds) {
   expect_matches(err[0], "open");
   // One part, so no links; the report still appears.
   EXPECT_NE(r.out.find("1 part, 0 links"), std::string::npos) << r.out;
+}
+
+TEST(CliWarnings, RepairedMeshIsOneWarningPerPart) {
+  // A unit box written as a surface modeller writes it: every triangle front and back. The
+  // loader drops the 12 backs and says so, once, for the part.
+  const TempDir dir("grasp_cli_test");
+  const fs::path file = dir.path() / "double.obj";
+  std::ofstream(file) << grasp::test::soup_obj(
+      {{"box", grasp::test::soup(grasp::test::box_quads({0, 0, 0}, {1, 1, 1}))}});
+  const RunResult r = run_cli({"contacts", file.string(), "--quiet"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  const std::vector<std::string> err = lines(r.err);
+  ASSERT_EQ(err.size(), 1U) << r.err;
+  EXPECT_EQ(err[0], "grasp: warning: " + file.string() +
+                        ": part 'box' repaired: 12 back-to-back duplicate faces dropped");
 }
 
 TEST(CliWarnings, InterferingPartsAreNamedWithDepth) {
