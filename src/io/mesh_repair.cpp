@@ -303,7 +303,7 @@ int orient(TriangleMesh& mesh) {
   std::vector<char> flip(nt, 0);
   struct Piece {
     std::vector<int> triangles;
-    bool orientable = true, closed = true;
+    bool orientable = true, closed = true, nonmanifold = false;
     Box3 box;
   };
   std::vector<Piece> pieces;
@@ -320,6 +320,7 @@ int orient(TriangleMesh& mesh) {
         const MeshTopology::Edge& edge = edges[e];
         if (edge.t1 < 0 || edge.extra > 0) {
           pc.closed = false;
+          pc.nonmanifold = pc.nonmanifold || edge.extra > 0;
           continue;
         }
         const int u = edge.t0 == t ? edge.t1 : edge.t0;
@@ -376,12 +377,14 @@ int orient(TriangleMesh& mesh) {
     }
     // An open piece is a sheet, whose sides are equally good, unless it wraps around its box
     // centre: its volume is then a fair part of its area times its size (5/6 of the box, 0.1
-    // of area × diagonal, for a cube without its lid).
+    // of area × diagonal, for a cube without its lid). A piece cut off at non-manifold edges is
+    // part of a surface that goes on beyond them (voxel parts touching along an edge), where its
+    // own volume says nothing: it keeps its orientation too.
     double area = 0.0;
     for (const int t : pc.triangles) area += mesh.area(t);
     const double negligible = pc.closed ? 1e-12 * size * size * size : 0.02 * area * size;
     bool reverse = false;
-    if (std::abs(volume) > negligible) {
+    if (!pc.nonmanifold && std::abs(volume) > negligible) {
       reverse = (volume > 0.0) != outward;
     } else {
       // No volume to go by (a sheet): keep the orientation most of its triangles came with.

@@ -145,6 +145,18 @@ TEST(MeshRepair, DoubleSidedBoxKeepsOneSide) {
   EXPECT_NEAR(m.volume(), 24.0, 1e-12);
 }
 
+TEST(MeshRepair, CubesTouchingAlongAnEdgeAreLeftAlone) {
+  // One part of two unit cubes sharing the vertical edge x = y = 1 (four triangles on it, a
+  // non-manifold edge, as voxel parts have): both outward already, nothing to repair.
+  TriangleMesh m = test::make_box("a", {0, 0, 0}, {1, 1, 1}, false).mesh;
+  m.append(test::make_box("b", {1, 1, 0}, {2, 2, 1}, false).mesh);
+  m = weld(m, 1e-9);
+  ASSERT_EQ(MeshTopology(m).nonmanifold_edges(), 1);
+  const TriangleMesh before = m;
+  EXPECT_FALSE(repair_mesh(m, 1e-3).any());
+  EXPECT_EQ(m.triangles, before.triangles);
+}
+
 TEST(MeshRepair, ClosedOutwardMeshIsLeftAlone) {
   const TriangleMesh before = test::make_box("b", {0, 0, 0}, {2, 3, 4}, false).mesh;
   TriangleMesh m = before;

@@ -41,7 +41,7 @@ struct MeshRepairs {
 //     (negative when it lies inside an odd number of other closed pieces: a cavity), an open one
 //     so its signed volume about its box centre is positive when that volume is more than 2% of
 //     its area times its box diagonal (a box without its lid), else to the side most of its
-//     triangles came with (a sheet).
+//     triangles came with (a sheet, or a piece that meets others at non-manifold edges).
 // Vertices not on a boundary are never moved, so a closed, consistently oriented mesh comes
 // back unchanged. Vertices no triangle uses any more (welded ones) are removed.
 MeshRepairs repair_mesh(TriangleMesh& mesh, double crack_distance);
