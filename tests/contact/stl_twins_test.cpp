@@ -161,6 +161,26 @@ TEST_P(StlTwinPlan, SameAndOrGraphAsTheOriginal) {
   EXPECT_FALSE(re.sequence.empty());
 }
 
+// The angular-contact bearing's twin plans like the original (8! AND-trees, 9 steps). Its
+// contact normals carry the floats' error of about 1e-8, and the two rings' fitted axes are 1e-7
+// apart: within the angular tolerance the balls still slide along the pitch circle's tangent and
+// the outer ring off its balls (docs/tolerances.md, "Sliding within the angular tolerance");
+// exact arithmetic on the rows as given locked them, and no split was free. The graphs are the
+// contacts alone (StlTwin checks interference); Release only, as the other bearing plans.
+TEST(StlTwinBearingPlan, AngularTwinComesApartLikeTheOriginal) {
+  if (kReduced) GTEST_SKIP() << "Release only";
+  const Assembly exact = product("bearing-angular.grasp.json");
+  test::TempDir dir("grasp_stl_twin");
+  const Assembly twin = stl_twin(exact, dir);
+  const PlanResult re = plan(exact, complete_assembly(exact), PlanRequest{});
+  const PlanResult rt = plan(twin, complete_assembly(twin), PlanRequest{});
+  ASSERT_EQ(re.status, ExpandStatus::complete) << re.reason;
+  ASSERT_EQ(rt.status, ExpandStatus::complete) << rt.reason;
+  EXPECT_EQ(re.graph.tree_count_string(), "40320");
+  EXPECT_EQ(rt.graph.tree_count_string(), "40320");
+  EXPECT_EQ(rt.sequence.size(), 9u);
+}
+
 INSTANTIATE_TEST_SUITE_P(Products, StlTwinPlan,
                          testing::Values("simple.grasp.json", "crate.grasp.json",
                                          "clevis.grasp.json"),
