@@ -60,6 +60,13 @@ target_include_directories(grasp_contact PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(grasp_contact PUBLIC grasp::model PRIVATE grasp_warnings Threads::Threads)
 add_library(grasp::contact ALIAS grasp_contact)
 
+# Directional blocking graphs and their partitionings (thesis ch. 4).
+add_library(grasp_blocking
+  blocking/blocking_graph.cpp
+)
+target_link_libraries(grasp_blocking PUBLIC grasp::model PRIVATE grasp_warnings)
+add_library(grasp::blocking ALIAS grasp_blocking)
+
 # The sequencer's modules (thesis ch. 3), each with its own CMakeLists.txt.
 add_subdirectory(motion)
 add_subdirectory(sweep)
@@ -77,5 +84,5 @@ add_library(grasp::report ALIAS grasp_report)
 
 add_library(grasp_core INTERFACE)
 target_link_libraries(grasp_core INTERFACE grasp::geom grasp::model grasp::io grasp::contact
-                      grasp::motion grasp::sweep grasp::plan grasp::report)
+                      grasp::blocking grasp::motion grasp::sweep grasp::plan grasp::report)
 add_library(grasp::core ALIAS grasp_core)

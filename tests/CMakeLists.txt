@@ -41,6 +41,10 @@ grasp_test(grasp_geom_tests
   model/motion_test.cpp
   model/assembly_test.cpp
 )
+grasp_test(grasp_blocking_tests
+  blocking/blocking_graph_test.cpp
+)
+target_link_libraries(grasp_blocking_tests PRIVATE grasp::blocking)
 grasp_test(grasp_io_tests
   io/mesh_reader_test.cpp
   io/curved_facets_test.cpp
