@@ -115,19 +115,7 @@ std::optional<Vec3> crossing_point(const Tri& a, const Tri& b, double eps) {
 bool odd_crossings(const detail::PartFeatures& f, const Vec3& p, const Vec3& dir) {
   const TriangleMesh& m = f.part->mesh;
   int hits = 0;
-  f.triangles.query_ray(p, dir, [&](int t) {
-    const Vec3 a = m.corner(t, 0), e1 = m.corner(t, 1) - a, e2 = m.corner(t, 2) - a;
-    const Vec3 pv = dir.cross(e2);
-    const double det = e1.dot(pv);
-    if (std::abs(det) < 1e-300) return;
-    const Vec3 s = p - a;
-    const double u = s.dot(pv) / det;
-    if (u < 0.0 || u > 1.0) return;
-    const Vec3 q = s.cross(e1);
-    const double v = dir.dot(q) / det;
-    if (v < 0.0 || u + v > 1.0) return;
-    if (e2.dot(q) / det > 0.0) ++hits;
-  });
+  f.triangles.query_ray(p, dir, [&](int t) { hits += ray_crosses_triangle(m, t, p, dir) ? 1 : 0; });
   return hits % 2 == 1;
 }
 

@@ -50,7 +50,8 @@ void TriangleMesh::transform(const Pose& pose) {
 void TriangleMesh::append(const TriangleMesh& other) {
   const int offset = static_cast<int>(vertices.size());
   vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
-  for (const auto& t : other.triangles) triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  for (const auto& t : other.triangles)
+    triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
 }
 
 TriangleMesh weld(const TriangleMesh& mesh, double eps) {
@@ -92,7 +93,8 @@ TriangleMesh weld(const TriangleMesh& mesh, double eps) {
   for (const auto& t : mesh.triangles) {
     const std::array<int, 3> r = {remap[t[0]], remap[t[1]], remap[t[2]]};
     if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2]) continue;
-    const Vec3 n = (out.vertices[r[1]] - out.vertices[r[0]]).cross(out.vertices[r[2]] - out.vertices[r[0]]);
+    const Vec3 n =
+        (out.vertices[r[1]] - out.vertices[r[0]]).cross(out.vertices[r[2]] - out.vertices[r[0]]);
     if (0.5 * n.norm() <= eps * eps) continue;
     out.triangles.push_back(r);
   }
@@ -148,6 +150,20 @@ MeshTopology::MeshTopology(const TriangleMesh& mesh) {
 std::vector<int> MeshTopology::vertex_triangles(int v) const {
   return {vertex_tris_.begin() + vertex_tri_offsets_[v],
           vertex_tris_.begin() + vertex_tri_offsets_[v + 1]};
+}
+
+bool ray_crosses_triangle(const TriangleMesh& mesh, int t, const Vec3& origin, const Vec3& dir) {
+  const Vec3 a = mesh.corner(t, 0), e1 = mesh.corner(t, 1) - a, e2 = mesh.corner(t, 2) - a;
+  const Vec3 pv = dir.cross(e2);
+  const double det = e1.dot(pv);
+  if (std::abs(det) < 1e-300) return false;
+  const Vec3 s = origin - a;
+  const double u = s.dot(pv) / det;
+  if (u < 0.0 || u > 1.0) return false;
+  const Vec3 q = s.cross(e1);
+  const double v = dir.dot(q) / det;
+  if (v < 0.0 || u + v > 1.0) return false;
+  return e2.dot(q) / det > 0.0;
 }
 
 }  // namespace grasp

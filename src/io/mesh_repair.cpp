@@ -277,19 +277,7 @@ int direction(const std::array<int, 3>& t, int a, int b) {
 bool odd_crossings(const TriangleMesh& mesh, const std::vector<int>& triangles, const Vec3& p) {
   static const Vec3 dir = Vec3(0.5773, 0.6151, 0.5372).normalized();
   int hits = 0;
-  for (const int t : triangles) {
-    const Vec3 a = mesh.corner(t, 0), e1 = mesh.corner(t, 1) - a, e2 = mesh.corner(t, 2) - a;
-    const Vec3 pv = dir.cross(e2);
-    const double det = e1.dot(pv);
-    if (std::abs(det) < 1e-300) continue;
-    const Vec3 s = p - a;
-    const double u = s.dot(pv) / det;
-    if (u < 0.0 || u > 1.0) continue;
-    const Vec3 q = s.cross(e1);
-    const double v = dir.dot(q) / det;
-    if (v < 0.0 || u + v > 1.0) continue;
-    if (e2.dot(q) / det > 0.0) ++hits;
-  }
+  for (const int t : triangles) hits += ray_crosses_triangle(mesh, t, p, dir) ? 1 : 0;
   return hits % 2 == 1;
 }
 

@@ -199,10 +199,13 @@ TEST(BlockingGraph, ChainGivesItsTails) {
   EXPECT_EQ(got, (std::set<std::vector<int>>{{2}, {1, 2}}));
 }
 
-TEST(BlockingGraph, AllSubassembliesMatchEverySubset) {
-  std::mt19937_64 rng(3);
+// Random DBGs of up to 10 parts (every arc present with probability 1/5 … 4/5), each enumerated
+// by `method` and compared with every subset; `connected` asks for connected sets and
+// complements (CONN-SUBASSEMBLIES), else any (ALL-SUBASSEMBLIES).
+void expect_matches_every_subset(std::uint64_t seed, double extra_link, bool connected) {
+  std::mt19937_64 rng(seed);
   for (int trial = 0; trial < 400; ++trial) {
-    const RandomCase c = random_case(rng, 1 + static_cast<int>(rng() % 10), 0.3);
+    const RandomCase c = random_case(rng, 1 + static_cast<int>(rng() % 10), extra_link);
     BlockingGraph g(c.n, c.arcs);
     std::vector<int> w(c.arcs.size(), 0);
     const int density = 1 + static_cast<int>(rng() % 4);
@@ -211,35 +214,27 @@ TEST(BlockingGraph, AllSubassembliesMatchEverySubset) {
         g.add(static_cast<int>(id), 1);
         w[id] = 1;
       }
-    const auto arcs = present_pairs(c.arcs, w);
     std::vector<std::vector<int>> got;
-    all_subassemblies(reduce(g), [&](const PartSet& s) { got.push_back(s.members()); });
+    const auto collect = [&](const PartSet& s) { got.push_back(s.members()); };
+    if (connected) {
+      conn_subassemblies(reduce(g), c.neighbours, collect);
+    } else {
+      all_subassemblies(reduce(g), collect);
+    }
     const std::set<std::vector<int>> unique(got.begin(), got.end());
-    EXPECT_EQ(unique.size(), got.size()) << "a set reported twice";
-    EXPECT_EQ(unique, brute_free_sets(c.n, arcs, nullptr)) << "trial " << trial;
+    EXPECT_EQ(unique.size(), got.size()) << "a set reported twice, trial " << trial;
+    EXPECT_EQ(unique,
+              brute_free_sets(c.n, present_pairs(c.arcs, w), connected ? &c.neighbours : nullptr))
+        << "trial " << trial;
   }
 }
 
+TEST(BlockingGraph, AllSubassembliesMatchEverySubset) {
+  expect_matches_every_subset(3, 0.3, false);
+}
+
 TEST(BlockingGraph, ConnSubassembliesMatchEveryConnectedSubset) {
-  std::mt19937_64 rng(4);
-  for (int trial = 0; trial < 400; ++trial) {
-    const RandomCase c = random_case(rng, 1 + static_cast<int>(rng() % 10), 0.2);
-    BlockingGraph g(c.n, c.arcs);
-    std::vector<int> w(c.arcs.size(), 0);
-    const int density = 1 + static_cast<int>(rng() % 4);
-    for (std::size_t id = 0; id < c.arcs.size(); ++id)
-      if (static_cast<int>(rng() % 5) < density) {
-        g.add(static_cast<int>(id), 1);
-        w[id] = 1;
-      }
-    const auto arcs = present_pairs(c.arcs, w);
-    std::vector<std::vector<int>> got;
-    conn_subassemblies(reduce(g), c.neighbours,
-                       [&](const PartSet& s) { got.push_back(s.members()); });
-    const std::set<std::vector<int>> unique(got.begin(), got.end());
-    EXPECT_EQ(unique.size(), got.size()) << "a set reported twice, trial " << trial;
-    EXPECT_EQ(unique, brute_free_sets(c.n, arcs, &c.neighbours)) << "trial " << trial;
-  }
+  expect_matches_every_subset(4, 0.2, true);
 }
 
 }  // namespace

@@ -85,11 +85,9 @@ TEST(Bearing, DeepGrooveCannotBeTakenApartByTranslations) {
   }
 }
 
-// Angular contact: the outer ring comes off first, downwards (nothing else is free: a ball is
-// trapped radially by the outer ring, the inner ring along the axis by the balls); then the balls
-// leave outwards one by one in any order: 8! AND-trees, every one starting with the outer ring.
-TEST(Bearing, AngularContactComesApartOuterRingFirst) {
-  const Assembly a = bearing("bearing-angular.grasp.json");
+// The angular-contact bearing's plan, its axis along `axis`: 8! AND-trees, 9 steps, and the outer
+// ring leaves first, along −axis relative to the rest.
+void expect_outer_ring_first(const Assembly& a, const Vec3& axis) {
   const int outer = a.find_part("outer ring");
   const PlanResult r = plan(a, complete_assembly(a), PlanRequest{});
   ASSERT_EQ(r.status, ExpandStatus::complete) << r.reason;
@@ -100,8 +98,15 @@ TEST(Bearing, AngularContactComesApartOuterRingFirst) {
   const bool ring_moves = first.moving.size() == 1 && first.moving.contains(outer);
   const bool rest_moves = first.still.size() == 1 && first.still.contains(outer);
   ASSERT_TRUE(ring_moves || rest_moves);
-  // The outer ring goes down relative to the rest.
-  EXPECT_NEAR((ring_moves ? 1.0 : -1.0) * first.motion.direction.z(), -1.0, 1e-9);
+  EXPECT_NEAR((ring_moves ? 1.0 : -1.0) * first.motion.direction.normalized().dot(axis), -1.0,
+              1e-6);
+}
+
+// Angular contact: the outer ring comes off first, downwards (nothing else is free: a ball is
+// trapped radially by the outer ring, the inner ring along the axis by the balls); then the balls
+// leave outwards one by one in any order: 8! AND-trees, every one starting with the outer ring.
+TEST(Bearing, AngularContactComesApartOuterRingFirst) {
+  expect_outer_ring_first(bearing("bearing-angular.grasp.json"), Vec3::UnitZ());
 }
 
 // The same bearing turned about its axis and then tilted (a designer's model is rarely aligned
@@ -121,19 +126,7 @@ TEST(Bearing, AngularContactTurnedAndTiltedComesApartTheSame) {
     for (AnalyticFace& f : p.faces) transform(f.surface, pose);
     p.pose = pose.compose(p.pose);
   }
-  const Vec3 axis = pose.rotation * Vec3::UnitZ();
-  const int outer = a.find_part("outer ring");
-  const PlanResult r = plan(a, complete_assembly(a), PlanRequest{});
-  ASSERT_EQ(r.status, ExpandStatus::complete) << r.reason;
-  EXPECT_EQ(r.graph.tree_count_string(), "40320");
-  ASSERT_EQ(r.sequence.size(), 9u);
-  const Operation& first = r.sequence.front();
-  ASSERT_EQ(first.motion.type, MotionType::translation);
-  const bool ring_moves = first.moving.size() == 1 && first.moving.contains(outer);
-  const bool rest_moves = first.still.size() == 1 && first.still.contains(outer);
-  ASSERT_TRUE(ring_moves || rest_moves);
-  EXPECT_NEAR((ring_moves ? 1.0 : -1.0) * first.motion.direction.normalized().dot(axis), -1.0,
-              1e-6);
+  expect_outer_ring_first(a, pose.rotation * Vec3::UnitZ());
 }
 
 }  // namespace

@@ -38,13 +38,18 @@ struct TriangleMesh {
 // (repeated vertex or area below eps²). Returns the welded mesh.
 [[nodiscard]] TriangleMesh weld(const TriangleMesh& mesh, double eps);
 
+// Whether the ray origin + s·dir, s > 0, crosses triangle t (Möller–Trumbore; a hit on the
+// triangle's edges counts, a ray in its plane does not). The inside tests by ray parity use it.
+[[nodiscard]] bool ray_crosses_triangle(const TriangleMesh& mesh, int t, const Vec3& origin,
+                                        const Vec3& dir);
+
 // Undirected edges of a mesh with their adjacent triangles.
 class MeshTopology {
  public:
   struct Edge {
-    int v0, v1;          // v0 < v1
+    int v0, v1;            // v0 < v1
     int t0 = -1, t1 = -1;  // adjacent triangles (t1 = -1 on a border); more make it non-manifold
-    int extra = 0;       // adjacent triangles beyond two
+    int extra = 0;         // adjacent triangles beyond two
   };
   explicit MeshTopology(const TriangleMesh& mesh);
 
