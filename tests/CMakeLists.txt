@@ -68,7 +68,10 @@ grasp_test(grasp_contact_tests
   contact/tolerance_test.cpp
   contact/faceted_fit_test.cpp
   contact/stl_twins_test.cpp
+  contact/cosmetic_twins_test.cpp
 )
+# cosmetic_twins_test.cpp edits a bundled product's JSON to draw its tapped holes at the tap drill.
+target_link_libraries(grasp_contact_tests PRIVATE nlohmann_json::nlohmann_json)
 # Mesh files as surface modellers write them: repair on load and the inside test it feeds.
 grasp_test(grasp_mesh_repair_tests
   io/mesh_repair_test.cpp
