@@ -220,6 +220,9 @@ void cylindrical_contact(const RuleContext& c, int face_a, int face_b, const Tri
   contact.arcs = merged;
   contact.area = area;
   if (cosmetic) {
+    // The common surface was unrolled at face_a's radius, the hole's or the bolt's by the parts'
+    // order; the contact is the bolt's cylinder, so its area is measured there.
+    contact.area = area * shaft_r / f.radius;
     contact.radius = shaft_r;
     contact.type = ContactType::threaded;
     contact.pitch = cosmetic->pitch;

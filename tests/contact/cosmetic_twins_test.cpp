@@ -14,6 +14,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -45,14 +46,17 @@ struct Product {
   const char* file;
   const char* tapped;               // the part whose holes are tapped
   std::vector<std::string> screws;  // the M6 screws threaded into it
+  double engaged;                   // the length of each screw in its tapped hole
 };
 
 void PrintTo(const Product& p, std::ostream* os) { *os << p.file; }
 
 const std::vector<Product>& products() {
   static const std::vector<Product> all = {
-      {"crate.grasp.json", "box", {"screw1", "screw2"}},
-      {"clevis.grasp.json", "plate", {"bolt 1", "bolt 2", "bolt 3", "bolt 4"}},
+      // The screws along x from x = −10 to 25, the box's floor from x = 0, its holes blind to 25.
+      {"crate.grasp.json", "box", {"screw1", "screw2"}, 25.0},
+      // The bolts' shanks from z = −10 to 6, the plate from z = −10 to 0.
+      {"clevis.grasp.json", "plate", {"bolt 1", "bolt 2", "bolt 3", "bolt 4"}, 10.0},
   };
   return all;
 }
@@ -146,6 +150,9 @@ void expect_guessed_m6(const Product& p, const Assembly& a, double slack) {
     EXPECT_EQ(c.hand, Hand::right);
     EXPECT_NEAR(c.radius, kNominalRadius, slack);
     EXPECT_NEAR(c.thread_overlap, kNominalRadius - kTapDrillRadius, 2 * slack);
+    // The common surface measured on the bolt's cylinder, whichever part comes first: the
+    // whole circle of radius 3 along the engaged length.
+    EXPECT_NEAR(c.area, 2 * std::numbers::pi * kNominalRadius * p.engaged, 1e3 * slack);
   }
   const std::vector<Interference> found = find_interferences(a);
   EXPECT_EQ(found.size(), p.screws.size());
