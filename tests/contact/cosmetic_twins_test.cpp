@@ -212,6 +212,10 @@ TEST_P(CosmeticVariant, StlTwinGuessesTheSameThreads) {
   // Binary STL rounds the coordinates (at most ~120 from the origin) to float: radii known to
   // about 1e-5.
   expect_guessed_m6(p, twin, 1e-4);
+  // Without the guess the 0.5 overlaps are interference, far beyond the tolerance.
+  AnalysisOptions off;
+  off.contacts.guess_threads = false;
+  EXPECT_THROW((void)analyse_assembly(twin, off), Error);
 }
 
 // The twin plans like the original with its declared threads: the same AND/OR graph.
