@@ -1,10 +1,17 @@
 #include "grasp/geom/surface.h"
 
+#include <algorithm>
 #include <numbers>
 
 namespace grasp {
 
 bool AngularRange::full(double eps) const { return span >= 2.0 * std::numbers::pi - eps; }
+
+const Vec3* FreeformSurface::normal_at(int vertex) const {
+  const auto it = std::lower_bound(vertices.begin(), vertices.end(), vertex);
+  if (it == vertices.end() || *it != vertex) return nullptr;
+  return &normals[static_cast<std::size_t>(it - vertices.begin())];
+}
 
 SurfaceType surface_type(const Surface& s) {
   switch (s.index()) {
@@ -53,6 +60,8 @@ void transform(Surface& s, const Pose& pose) {
           f.center = pose.apply(f.center);
           f.axis = r * f.axis;
           f.ref = r * f.ref;
+        } else if constexpr (std::is_same_v<T, FreeformSurface>) {
+          for (Vec3& n : f.normals) n = r * n;
         }
       },
       s);

@@ -1,5 +1,4 @@
 // B-rep solid → Part (thesis App. A.1: polyhedral model plus the exact surfaces behind it).
-#include "grasp/geom/polygon2.h"
 #include "io/detail/occt_shape.h"
 
 #include <BRepAdaptor_Curve.hxx>
@@ -20,7 +19,6 @@
 #include <Poly_Triangulation.hxx>
 #include <ShapeFix_Face.hxx>
 #include <Standard_Failure.hxx>
-#include <gp_Torus.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Edge.hxx>
@@ -32,11 +30,15 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <gp_Pnt2d.hxx>
+#include <gp_Torus.hxx>
+#include <map>
 #include <numbers>
 #include <optional>
 #include <string>
 
 #include "grasp/geom/mesh.h"
+#include "grasp/geom/polygon2.h"
 #include "grasp/model/error.h"
 
 namespace grasp::detail {
@@ -468,6 +470,53 @@ Recovery recover_face(const TopoDS_Face& face, double deflection, double angular
   return r;
 }
 
+// The exact unit outward normal of the face's surface at each node of its triangulation, in world
+// coordinates (zero where the surface has none: a pole, a degenerate edge, no (u, v) nodes).
+// Normals are evaluated at the nodes' (u, v); at a singular point the parameter is moved 1e-6,
+// then 1e-4, then 1e-2 of the way towards the middle of the face's (u, v) box, where the normal
+// is continuous. `flip` is the triangles' flip: a reversed face or a mirroring location.
+std::vector<Vec3> node_normals(const TopoDS_Face& face, const Handle(Poly_Triangulation) & tri,
+                               bool flip) {
+  std::vector<Vec3> normals(static_cast<std::size_t>(tri->NbNodes()), Vec3::Zero());
+  if (!tri->HasUVNodes()) return normals;
+  const BRepAdaptor_Surface surf(face, false);
+  double u0 = 0.0, u1 = 0.0, v0 = 0.0, v1 = 0.0;
+  BRepTools::UVBounds(face, u0, u1, v0, v1);
+  const double um = 0.5 * (u0 + u1), vm = 0.5 * (v0 + v1);
+  // A normal is defined where |∂u × ∂v| is not negligible beside its size in the middle of the
+  // face: at a pole one derivative vanishes up to round-off, and its direction is noise.
+  double scale = 0.0;
+  try {
+    gp_Pnt p;
+    gp_Vec du, dv;
+    surf.D1(um, vm, p, du, dv);
+    scale = du.Crossed(dv).Magnitude();
+  } catch (const Standard_Failure&) {
+    return normals;
+  }
+  if (!(scale > 0.0)) return normals;
+  for (int i = 1; i <= tri->NbNodes(); ++i) {
+    const gp_Pnt2d uv = tri->UVNode(i);
+    for (const double w : {0.0, 1e-6, 1e-4, 1e-2}) {
+      const double u = uv.X() + w * (um - uv.X()), v = uv.Y() + w * (vm - uv.Y());
+      gp_Pnt p;
+      gp_Vec du, dv;
+      try {
+        surf.D1(u, v, p, du, dv);
+      } catch (const Standard_Failure&) {
+        break;
+      }
+      const gp_Vec n = du.Crossed(dv);
+      const double len = n.Magnitude();
+      if (len > 1e-8 * scale) {
+        normals[static_cast<std::size_t>(i - 1)] = to_vec(n) / len * (flip ? -1.0 : 1.0);
+        break;
+      }
+    }
+  }
+  return normals;
+}
+
 }  // namespace
 
 std::optional<Part> solid_to_part(const TopoDS_Shape& solid, const std::string& name,
@@ -515,6 +564,7 @@ std::optional<Part> solid_to_part(const TopoDS_Shape& solid, const std::string& 
   TriangleMesh raw;
   std::vector<int> raw_face;  // face index of each raw triangle
   std::vector<Surface> surfaces;
+  std::vector<Vec3> raw_normal;  // freeform faces: the exact normal at each raw vertex, else 0
   std::string recovered;  // "face 3 of 884 (a B-spline surface) healed ...; face 9 ..."
   int fi = 0;
   for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next(), ++fi) {
@@ -571,7 +621,13 @@ std::optional<Part> solid_to_part(const TopoDS_Shape& solid, const std::string& 
       raw_face.push_back(fi);
     }
     surfaces.push_back(classify(face, tri, loc, deflection, options.angular_deflection, eps));
+    raw_normal.resize(raw.vertices.size(), Vec3::Zero());
+    if (std::holds_alternative<FreeformSurface>(surfaces.back())) {
+      const std::vector<Vec3> normals = node_normals(face, tri, flip);
+      std::copy(normals.begin(), normals.end(), raw_normal.begin() + base);
+    }
   }
+  raw_normal.resize(raw.vertices.size(), Vec3::Zero());
   if (!recovered.empty()) {
     warnings.push_back(source + ": " + who + ": BRepMesh left faces without triangles; " +
                        recovered);
@@ -582,6 +638,7 @@ std::optional<Part> solid_to_part(const TopoDS_Shape& solid, const std::string& 
   // recovers each welded triangle's face.
   std::vector<AnalyticFace> faces(surfaces.size());
   for (std::size_t i = 0; i < surfaces.size(); ++i) faces[i].surface = surfaces[i];
+  std::vector<std::map<int, Vec3>> exact_normals(surfaces.size());  // by welded vertex
   std::size_t j = 0;
   for (std::size_t t = 0; t < part.mesh.triangles.size(); ++t) {
     const auto same = [&](std::size_t r) {
@@ -599,7 +656,21 @@ std::optional<Part> solid_to_part(const TopoDS_Shape& solid, const std::string& 
                               " has no source face");
     }
     faces[raw_face[j]].triangles.push_back(static_cast<int>(t));
+    if (std::holds_alternative<FreeformSurface>(faces[raw_face[j]].surface)) {
+      for (int k = 0; k < 3; ++k) {
+        const Vec3& n = raw_normal[static_cast<std::size_t>(raw.triangles[j][k])];
+        if (!n.isZero()) exact_normals[raw_face[j]].emplace(part.mesh.triangles[t][k], n);
+      }
+    }
     ++j;
+  }
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    auto* freeform = std::get_if<FreeformSurface>(&faces[i].surface);
+    if (freeform == nullptr) continue;
+    for (const auto& [v, n] : exact_normals[i]) {
+      freeform->vertices.push_back(v);
+      freeform->normals.push_back(n);
+    }
   }
   // A face whose triangles all collapsed (a sliver) carries no area; drop it.
   for (AnalyticFace& f : faces) {

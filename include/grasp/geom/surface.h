@@ -90,8 +90,18 @@ struct ToroidalSurface {
   bool convex = true;
 };
 
-// A face whose surface is none of the above (B-spline, ...); only its triangles are used.
-struct FreeformSurface {};
+// A face whose surface is none of the above (B-spline, Bézier, offset, ...). Its extent is its
+// triangles. A face read from a CAD model also keeps its exact surface's unit outward normal at
+// each of its mesh vertices (evaluated on the OpenCASCADE surface at the triangulation's (u, v)
+// nodes, which lie on the surface), so that the contact rules use exact normals at sample
+// points without linking OpenCASCADE (docs/contacts.md, "Freeform faces"). A face of a mesh file
+// has none (`vertices` empty).
+struct FreeformSurface {
+  std::vector<int> vertices;  // indices into the part's mesh, ascending
+  std::vector<Vec3> normals;  // the exact outward unit normal at each of `vertices`
+  // The exact normal at mesh vertex `vertex`, or nullptr when the face has none there.
+  [[nodiscard]] const Vec3* normal_at(int vertex) const;
+};
 
 using Surface = std::variant<PlanarSurface, CylindricalSurface, ConicalSurface, SphericalSurface,
                              ToroidalSurface, FreeformSurface>;
