@@ -50,6 +50,7 @@ add_library(grasp_contact
   contact/planar.cpp
   contact/curved.cpp
   contact/revolution.cpp
+  contact/freeform.cpp
   contact/threads.cpp
   contact/polyhedral.cpp
   contact/constraints.cpp

@@ -49,11 +49,13 @@ grasp_test(grasp_io_tests
   io/grasp_json_test.cpp
   io/step_export_test.cpp
   io/occt_mesh_recovery_test.cpp
+  io/occt_freeform_test.cpp
 )
 # occt_mesh_recovery_test.cpp builds broken B-rep solids in memory, reads STEP and meshes them
-# itself.
+# itself; occt_freeform_test.cpp converts exact solids to B-splines (BRepBuilderAPI_NurbsConvert).
 target_include_directories(grasp_io_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-target_link_libraries(grasp_io_tests PRIVATE TKernel TKMath TKG3d TKBRep TKPrim TKXSBase TKSTEP)
+target_link_libraries(grasp_io_tests PRIVATE TKernel TKMath TKG3d TKBRep TKPrim TKTopAlgo TKXSBase
+                      TKSTEP)
 grasp_test(grasp_contact_tests
   contact/planar_test.cpp
   contact/curved_test.cpp

@@ -174,7 +174,9 @@ std::vector<Contact> pair_contacts(const PartFeatures& fa, const PartFeatures& f
   for (const auto& [faces, face_pairs] : by_faces) {
     const SurfaceType ta = surface_type(pa.faces[faces.first].surface);
     const SurfaceType tb = surface_type(pb.faces[faces.second].surface);
-    if (ta == SurfaceType::plane && tb == SurfaceType::plane) {
+    if (ta == SurfaceType::freeform || tb == SurfaceType::freeform) {
+      detail::freeform_contact(context, faces.first, faces.second, face_pairs, contacts);
+    } else if (ta == SurfaceType::plane && tb == SurfaceType::plane) {
       detail::planar_contact(context, faces.first, faces.second, face_pairs, contacts);
     } else if (ta == SurfaceType::cylinder && tb == SurfaceType::cylinder) {
       detail::cylindrical_contact(context, faces.first, faces.second, face_pairs, contacts);
@@ -190,9 +192,9 @@ std::vector<Contact> pair_contacts(const PartFeatures& fa, const PartFeatures& f
       // The ball is a convex one; a socket meets the other ball.
       const auto& sa = std::get<SphericalSurface>(pa.faces[faces.first].surface);
       detail::sphere_curved_contact(context, faces.first, faces.second, sa.convex, contacts);
-    } else if (ta == SurfaceType::sphere && tb != SurfaceType::freeform) {
+    } else if (ta == SurfaceType::sphere) {
       detail::sphere_curved_contact(context, faces.first, faces.second, true, contacts);
-    } else if (tb == SurfaceType::sphere && ta != SurfaceType::freeform) {
+    } else if (tb == SurfaceType::sphere) {
       detail::sphere_curved_contact(context, faces.first, faces.second, false, contacts);
     } else if (ta == SurfaceType::torus || tb == SurfaceType::torus ||
                (ta == SurfaceType::cone && tb == SurfaceType::cone)) {

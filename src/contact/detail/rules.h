@@ -55,6 +55,13 @@ void sphere_curved_contact(const RuleContext& c, int face_a, int face_b, bool a_
 // same apex and half-angle. Rings of samples with the faces' normals (revolution.cpp).
 void coaxial_contact(const RuleContext& c, int face_a, int face_b, std::vector<Contact>& out);
 
+// A freeform face (FreeformSurface with exact vertex normals) against a face of any type: the
+// vertices of each face that lie on the other within the tolerance plus both mesh deflections,
+// with opposed exact normals, each a sample with the flatter side's exact normal; at most 24,
+// spread by farthest-point selection (freeform.cpp, docs/contacts.md "Freeform faces").
+void freeform_contact(const RuleContext& c, int face_a, int face_b, const TrianglePairs& pairs,
+                      std::vector<Contact>& out);
+
 // Polyhedral contacts between facets that are not face–face (thesis §3.1.3): a convex edge of
 // one part in a planar face of the other (edge–face, also convex edge–concave edge), and a convex
 // vertex in a face (vertex–face, also convex vertex–concave edge or vertex). Aligned convex edges

@@ -1,0 +1,292 @@
+// Contacts of freeform faces (B-spline and other surfaces that are no plane, cylinder, cone,
+// sphere or torus) with faces of any type, by sampling the touching region (docs/contacts.md,
+// "Freeform faces"; the error bound is in docs/tolerances.md).
+//
+// Samples. Every mesh vertex of a CAD face lies on its exact surface. A vertex p of one face X
+// (among the triangles the broad phase paired) is a sample of the contact of X with the other
+// face Y when
+//  - p lies within s = L + both parts' mesh deflections of Y: of Y's exact surface where Y is
+//    analytic (and then also of Y's triangles, which bound its extent), else of Y's triangles;
+//    the sign of the distance is not asked for, so a vertex up to s inside Y counts, one deeper
+//    is interference and no contact;
+//  - the exact outward normals of X at p and of Y at the foot of p are opposed within the
+//    angular tolerance plus the two faces' normal steps (the largest angle between the exact
+//    normals at the corners of one of the face's paired triangles): at a point of the true
+//    contact region the two normals are exactly opposed, and a sample is at most one triangle
+//    away from it. This keeps out the side faces that meet the contact region along an edge.
+// X's exact normal is analytic, or the face's exact vertex normal (FreeformSurface::normals);
+// Y's at the foot is analytic, or the normals at the corners of Y's nearest triangle
+// interpolated barycentrically. A freeform face without exact normals (a mesh file's) takes no
+// part.
+//
+// Constraint normal. Each sample's point-plane constraint takes the normal of the flatter side,
+// the face of the smaller normal step (a ball on a B-spline plane: the plane's, so the cone is
+// the half-space), the analytic one on a tie (a B-spline shaft in a bore: the bore's radial
+// normal), and X's own exact normal at p between two freeform faces.
+//
+// Reduction. Of all samples of a face pair, at most kMaxSamples are kept, by farthest-point
+// selection in the metric |p − q| / D + |n − m| (D the samples' diameter), starting from the
+// sample farthest from their centroid, so that the kept constraints span the region's extent and
+// its normals.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <variant>
+
+#include "contact/detail/rules.h"
+#include "grasp/geom/distance.h"
+
+namespace grasp::detail {
+namespace {
+
+constexpr int kMaxSamples = 24;
+
+// The signed distance of p from an analytic surface (positive on the side of the outward
+// normal) and the outward unit normal at the foot of p; nullopt for a freeform surface or where
+// the foot is not unique (p on a cylinder's axis, a sphere's centre, a torus' centre circle).
+struct Foot {
+  double distance = 0.0;
+  Vec3 normal = Vec3::Zero();
+};
+
+std::optional<Foot> analytic_foot(const Surface& surface, const Vec3& p) {
+  const auto meridian = [&](const Vec3& origin, const Vec3& axis_in, double& r, double& z,
+                            Vec3& e) {
+    const Vec3 axis = axis_in.normalized();
+    const Vec3 d = p - origin;
+    z = axis.dot(d);
+    const Vec3 w = d - z * axis;
+    r = w.norm();
+    if (r == 0.0) return false;
+    e = w / r;
+    return true;
+  };
+  double r = 0.0, z = 0.0;
+  Vec3 e = Vec3::Zero();
+  if (const auto* s = std::get_if<PlanarSurface>(&surface)) {
+    return Foot{s->normal.dot(p - s->origin), s->normal};
+  }
+  if (const auto* s = std::get_if<CylindricalSurface>(&surface)) {
+    if (!meridian(s->axis_point, s->axis, r, z, e)) return std::nullopt;
+    const double sign = s->convex ? 1.0 : -1.0;
+    return Foot{sign * (r - s->radius), sign * e};
+  }
+  if (const auto* s = std::get_if<ConicalSurface>(&surface)) {
+    if (!meridian(s->apex, s->axis, r, z, e)) return std::nullopt;
+    const double sa = std::sin(s->half_angle), ca = std::cos(s->half_angle);
+    if (r * sa + z * ca <= 0.0) return std::nullopt;  // nearer the apex than the generator
+    const double sign = s->convex ? 1.0 : -1.0;
+    return Foot{sign * (r * ca - z * sa), sign * (ca * e - sa * s->axis.normalized())};
+  }
+  if (const auto* s = std::get_if<SphericalSurface>(&surface)) {
+    const Vec3 d = p - s->center;
+    const double len = d.norm();
+    if (len == 0.0) return std::nullopt;
+    const double sign = s->convex ? 1.0 : -1.0;
+    return Foot{sign * (len - s->radius), sign * d / len};
+  }
+  if (const auto* s = std::get_if<ToroidalSurface>(&surface)) {
+    if (!meridian(s->center, s->axis, r, z, e)) return std::nullopt;
+    const double vr = r - s->major_radius;
+    const double len = std::hypot(vr, z);
+    if (len == 0.0) return std::nullopt;
+    const double sign = s->convex ? 1.0 : -1.0;
+    return Foot{sign * (len - s->minor_radius), sign * (vr * e + z * s->axis.normalized()) / len};
+  }
+  return std::nullopt;
+}
+
+// One face of a pair with what the rule needs of it.
+struct Side {
+  const Part* part = nullptr;
+  const Surface* surface = nullptr;
+  const FreeformSurface* freeform = nullptr;  // null for an analytic face
+  std::vector<int> triangles;                 // the face's paired triangles
+  double step = 0.0;                          // the face's normal step over them
+  bool a = true;                              // the face is part a's
+
+  // The exact outward normal at mesh vertex v of the face (zero when unknown).
+  [[nodiscard]] Vec3 vertex_normal(int v) const {
+    if (freeform != nullptr) {
+      const Vec3* n = freeform->normal_at(v);
+      return n != nullptr ? *n : Vec3::Zero();
+    }
+    const std::optional<Foot> f = analytic_foot(*surface, part->mesh.vertices[v]);
+    return f ? f->normal : Vec3::Zero();
+  }
+};
+
+// The nearest of the side's triangles to p, the nearest point on it and its distance.
+struct Nearest {
+  int triangle = -1;
+  Vec3 point = Vec3::Zero();
+  double distance = std::numeric_limits<double>::infinity();
+};
+
+Nearest nearest_triangle(const Side& side, const Vec3& p) {
+  Nearest best;
+  const TriangleMesh& m = side.part->mesh;
+  for (int t : side.triangles) {
+    const Vec3 q = closest_point_on_triangle(p, m.corner(t, 0), m.corner(t, 1), m.corner(t, 2));
+    const double d = (q - p).norm();
+    if (d < best.distance) best = {t, q, d};
+  }
+  return best;
+}
+
+// The exact normals at the corners of triangle t interpolated at its point q; zero when a
+// corner has none.
+Vec3 interpolated_normal(const Side& side, int t, const Vec3& q) {
+  const TriangleMesh& m = side.part->mesh;
+  const Vec3 a = m.corner(t, 0), b = m.corner(t, 1), c = m.corner(t, 2);
+  const Vec3 n = (b - a).cross(c - a);
+  const double area = n.squaredNorm();
+  if (area == 0.0) return Vec3::Zero();
+  const double wa = (b - q).cross(c - q).dot(n) / area;
+  const double wb = (c - q).cross(a - q).dot(n) / area;
+  const double wc = 1.0 - wa - wb;
+  Vec3 sum = Vec3::Zero();
+  const double w[3] = {wa, wb, wc};
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 nk = side.vertex_normal(m.triangles[t][k]);
+    if (nk.isZero()) return Vec3::Zero();
+    sum += w[k] * nk;
+  }
+  return sum.norm() > 0.0 ? Vec3(sum.normalized()) : Vec3::Zero();
+}
+
+double angle_between(const Vec3& x, const Vec3& y) {
+  return std::atan2(x.cross(y).norm(), x.dot(y));
+}
+
+// The largest angle between the exact normals at two corners of one of the side's triangles.
+double normal_step(const Side& side) {
+  double step = 0.0;
+  const TriangleMesh& m = side.part->mesh;
+  for (int t : side.triangles) {
+    Vec3 n[3];
+    for (int k = 0; k < 3; ++k) n[k] = side.vertex_normal(m.triangles[t][k]);
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& x = n[k];
+      const Vec3& y = n[(k + 1) % 3];
+      if (!x.isZero() && !y.isZero()) step = std::max(step, angle_between(x, y));
+    }
+  }
+  return step;
+}
+
+struct Sample {
+  Vec3 point;
+  Vec3 normal;  // part a's outward normal
+};
+
+// Samples of the vertices of x against the face y.
+void sample(const Side& x, const Side& y, double slack, double angular_tolerance,
+            std::vector<Sample>& out) {
+  const TriangleMesh& m = x.part->mesh;
+  std::set<int> seen;
+  const double opposed = std::cos(std::min(angular_tolerance + x.step + y.step, 1.5));
+  for (int t : x.triangles) {
+    for (int v : m.triangles[t]) {
+      if (!seen.insert(v).second) continue;
+      const Vec3& p = m.vertices[v];
+      const Vec3 nx = x.vertex_normal(v);
+      if (nx.isZero()) continue;
+      const Nearest near = nearest_triangle(y, p);
+      if (near.distance > slack) continue;
+      Vec3 ny = Vec3::Zero();
+      if (y.freeform == nullptr) {
+        const std::optional<Foot> f = analytic_foot(*y.surface, p);
+        if (!f || std::abs(f->distance) > slack) continue;
+        ny = f->normal;
+      } else {
+        ny = interpolated_normal(y, near.triangle, near.point);
+        if (ny.isZero()) continue;
+      }
+      if (nx.dot(ny) > -opposed) continue;
+      // The flatter side's normal; on a tie the analytic one, between freeform faces x's own.
+      bool use_y = y.step + angular_tolerance < x.step;
+      if (std::abs(y.step - x.step) <= angular_tolerance)
+        use_y = y.freeform == nullptr && x.freeform != nullptr;
+      const Vec3 n = use_y ? ny : nx;
+      const bool n_is_a = use_y ? y.a : x.a;
+      out.push_back({p, n_is_a ? n : Vec3(-n)});
+    }
+  }
+}
+
+// At most kMaxSamples of the samples, by farthest-point selection.
+std::vector<Sample> reduce(const std::vector<Sample>& samples) {
+  if (static_cast<int>(samples.size()) <= kMaxSamples) return samples;
+  Box3 box;
+  Vec3 centroid = Vec3::Zero();
+  for (const Sample& s : samples) {
+    box.extend(s.point);
+    centroid += s.point;
+  }
+  centroid /= static_cast<double>(samples.size());
+  const double diameter = std::max(box.diagonal(), std::numeric_limits<double>::min());
+  const auto metric = [&](const Sample& x, const Sample& y) {
+    return (x.point - y.point).norm() / diameter + (x.normal - y.normal).norm();
+  };
+  std::size_t next = 0;
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    if ((samples[i].point - centroid).norm() > (samples[next].point - centroid).norm()) next = i;
+  }
+  std::vector<double> gap(samples.size(), std::numeric_limits<double>::infinity());
+  std::vector<Sample> kept;
+  while (static_cast<int>(kept.size()) < kMaxSamples) {
+    kept.push_back(samples[next]);
+    std::size_t far = 0;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      gap[i] = std::min(gap[i], metric(samples[i], samples[next]));
+      if (gap[i] > gap[far]) far = i;
+    }
+    if (gap[far] <= 0.0) break;
+    next = far;
+  }
+  return kept;
+}
+
+Side make_side(const PartFeatures& f, int face, bool a, const TrianglePairs& pairs) {
+  Side s;
+  s.part = f.part;
+  s.surface = &f.part->faces[face].surface;
+  s.freeform = std::get_if<FreeformSurface>(s.surface);
+  s.a = a;
+  for (const auto& [ta, tb] : pairs) s.triangles.push_back(a ? ta : tb);
+  std::sort(s.triangles.begin(), s.triangles.end());
+  s.triangles.erase(std::unique(s.triangles.begin(), s.triangles.end()), s.triangles.end());
+  s.step = normal_step(s);
+  return s;
+}
+
+}  // namespace
+
+void freeform_contact(const RuleContext& c, int face_a, int face_b, const TrianglePairs& pairs,
+                      std::vector<Contact>& out) {
+  const Side a = make_side(c.a, face_a, true, pairs);
+  const Side b = make_side(c.b, face_b, false, pairs);
+  for (const Side* s : {&a, &b}) {
+    if (s->freeform != nullptr && s->freeform->vertices.empty()) return;  // no exact normals
+  }
+  const double slack = c.tolerance + c.a.deflection + c.b.deflection;
+  std::vector<Sample> samples;
+  sample(a, b, slack, c.angular_tolerance, samples);
+  sample(b, a, slack, c.angular_tolerance, samples);
+  if (samples.empty()) return;
+  Contact contact;
+  contact.type = ContactType::curved;
+  contact.surfaces = {surface_type(*a.surface), surface_type(*b.surface)};
+  for (const Sample& s : reduce(samples)) {
+    contact.points.push_back(s.point);
+    contact.normals.push_back(s.normal);
+  }
+  contact.normal = contact.normals.front();
+  out.push_back(std::move(contact));
+}
+
+}  // namespace grasp::detail
