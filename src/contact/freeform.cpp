@@ -20,9 +20,9 @@
 // part.
 //
 // Constraint normal. Each sample's point-plane constraint takes the normal of the flatter side,
-// the face of the smaller normal step (a ball on a B-spline plane: the plane's, so the cone is
-// the half-space), the analytic one on a tie (a B-spline shaft in a bore: the bore's radial
-// normal), and X's own exact normal at p between two freeform faces.
+// the face whose normal step is less than half the other's (a ball on a B-spline plane: the
+// plane's, so the cone is the half-space), else the analytic one (a B-spline shaft in a bore:
+// the bore's radial normal), and X's own exact normal at p between two freeform faces.
 //
 // Reduction. Of all samples of a face pair, at most kMaxSamples are kept, by farthest-point
 // selection in the metric |p − q| / D + |n − m| (D the samples' diameter), starting from the
@@ -207,10 +207,12 @@ void sample(const Side& x, const Side& y, double slack, double angular_tolerance
         if (ny.isZero()) continue;
       }
       if (nx.dot(ny) > -opposed) continue;
-      // The flatter side's normal; on a tie the analytic one, between freeform faces x's own.
-      bool use_y = y.step + angular_tolerance < x.step;
-      if (std::abs(y.step - x.step) <= angular_tolerance)
-        use_y = y.freeform == nullptr && x.freeform != nullptr;
+      // The flatter side's normal (a normal step less than half the other's); else the analytic
+      // side's, and between freeform faces x's own.
+      const bool y_flatter = y.step + angular_tolerance < 0.5 * x.step;
+      const bool x_flatter = x.step + angular_tolerance < 0.5 * y.step;
+      const bool use_y =
+          y_flatter || (!x_flatter && y.freeform == nullptr && x.freeform != nullptr);
       const Vec3 n = use_y ? ny : nx;
       const bool n_is_a = use_y ? y.a : x.a;
       out.push_back({p, n_is_a ? n : Vec3(-n)});

@@ -137,6 +137,18 @@ void expect_few_constraints(const ConnectionGraph& g, int i, int j) {
   EXPECT_LE(l->constraints.size(), 2u * 24u * l->contacts.size());
 }
 
+// Every real contact of the link is the freeform rule's: type curved, a freeform face on one side.
+void expect_freeform_rule(const ConnectionGraph& g, int i, int j) {
+  const Link* l = g.find(i, j);
+  ASSERT_NE(l, nullptr);
+  for (const Contact& c : l->contacts) {
+    if (!ConnectionGraph::is_contact(c)) continue;
+    EXPECT_EQ(c.type, ContactType::curved);
+    EXPECT_TRUE(c.surfaces[0] == SurfaceType::freeform || c.surfaces[1] == SurfaceType::freeform);
+    EXPECT_EQ(c.points.size(), c.normals.size());
+  }
+}
+
 TEST(FreeformFaces, NurbsBallKeepsExactOutwardNormals) {
   const Part p = part(nurbs(ball({0, 0, 10}, 10)), "ball");
   const auto [freeform, faces] = freeform_faces(p);
@@ -189,6 +201,7 @@ TEST(FreeformContacts, BoxOnBoxIsAHalfSpaceAsTheAnalyticModel) {
     EXPECT_TRUE(has_contact(g, 0, 1));
     expect_upper_half_space(freedom(g, 1));
     expect_few_constraints(g, 0, 1);
+    if (variant >= 1) expect_freeform_rule(g, 0, 1);
     EXPECT_TRUE(find_interferences(a).empty());
   }
 }
@@ -206,6 +219,7 @@ TEST(FreeformContacts, BallOnPlaneIsAHalfSpaceAsTheAnalyticModel) {
     EXPECT_TRUE(has_contact(g, 0, 1));
     expect_upper_half_space(freedom(g, 1));
     expect_few_constraints(g, 0, 1);
+    if (variant >= 1) expect_freeform_rule(g, 0, 1);
   }
 }
 
@@ -228,6 +242,7 @@ TEST(FreeformContacts, ShaftInBoreSlidesAlongItsAxisAsTheAnalyticModel) {
     EXPECT_FALSE(t.contains({0, 1, 0}));
     EXPECT_FALSE(t.contains(Vec3(1, 1, 0).normalized()));
     expect_few_constraints(g, 0, 1);
+    if (variant >= 1) expect_freeform_rule(g, 0, 1);
     EXPECT_TRUE(find_interferences(a).empty());
   }
 }
