@@ -2,9 +2,9 @@
 // sphere or torus) with faces of any type, by sampling the touching region (docs/contacts.md,
 // "Freeform faces"; the error bound is in docs/tolerances.md).
 //
-// Samples. Every mesh vertex of a CAD face lies on its exact surface. A vertex p of one face X
-// (among the triangles the broad phase paired) is a sample of the contact of X with the other
-// face Y when
+// Candidates. Every mesh vertex of a CAD face lies on its exact surface. A vertex p of one face
+// X (among the triangles the broad phase paired) is a candidate sample of the contact of X with
+// the other face Y when
 //  - p lies within s = L + both parts' mesh deflections of Y: of Y's exact surface where Y is
 //    analytic (and then also of Y's triangles, which bound its extent), else of Y's triangles;
 //    the sign of the distance is not asked for, so a vertex up to s inside Y counts, one deeper
@@ -23,6 +23,11 @@
 // the face whose normal step is less than half the other's (a ball on a B-spline plane: the
 // plane's, so the cone is the half-space), else the analytic one (a B-spline shaft in a bore:
 // the bore's radial normal), and X's own exact normal at p between two freeform faces.
+//
+// Touching. Of these candidates only those whose gap is within L of the smallest gap, up to the
+// errors of the two gaps (0 against an analytic surface, the chord height of the nearest triangle
+// against a freeform face's triangles), are samples: at a point contact (a ball on a plane) the
+// vertices a chord height away do not touch, and as constraints they would stop the ball rolling.
 //
 // Reduction. Of all samples of a face pair, at most kMaxSamples are kept, by farthest-point
 // selection in the metric |p − q| / D + |n − m| (D the samples' diameter), starting from the
@@ -180,12 +185,30 @@ double normal_step(const Side& side) {
 
 struct Sample {
   Vec3 point;
-  Vec3 normal;  // part a's outward normal
+  Vec3 normal;         // part a's outward normal
+  double gap = 0.0;    // signed distance of the vertex from the other face (positive outside)
+  double error = 0.0;  // how far the gap may be off: the other face's chord height there
 };
 
+// The largest distance of triangle t of a freeform face from its exact surface, estimated from
+// the turn of the exact normals over it (σ_t) and its longest edge l_t as l_t·sin(σ_t / 2) / 2,
+// and at most the part's mesh deflection: 0 on a flat face, the deflection on a curved one.
+double chord_error(const Side& side, int t, double deflection) {
+  const TriangleMesh& m = side.part->mesh;
+  double step = 0.0, edge = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 x = side.vertex_normal(m.triangles[t][k]);
+    const Vec3 y = side.vertex_normal(m.triangles[t][(k + 1) % 3]);
+    if (x.isZero() || y.isZero()) return deflection;
+    step = std::max(step, angle_between(x, y));
+    edge = std::max(edge, (m.corner(t, k) - m.corner(t, (k + 1) % 3)).norm());
+  }
+  return std::min(deflection, 0.5 * edge * std::sin(0.5 * step));
+}
+
 // Samples of the vertices of x against the face y.
-void sample(const Side& x, const Side& y, double slack, double angular_tolerance,
-            std::vector<Sample>& out) {
+void sample(const Side& x, const Side& y, double slack, double y_deflection,
+            double angular_tolerance, std::vector<Sample>& out) {
   const TriangleMesh& m = x.part->mesh;
   std::set<int> seen;
   const double opposed = std::cos(std::min(angular_tolerance + x.step + y.step, 1.5));
@@ -198,13 +221,17 @@ void sample(const Side& x, const Side& y, double slack, double angular_tolerance
       const Nearest near = nearest_triangle(y, p);
       if (near.distance > slack) continue;
       Vec3 ny = Vec3::Zero();
+      double gap = 0.0, error = 0.0;
       if (y.freeform == nullptr) {
         const std::optional<Foot> f = analytic_foot(*y.surface, p);
         if (!f || std::abs(f->distance) > slack) continue;
         ny = f->normal;
+        gap = f->distance;
       } else {
         ny = interpolated_normal(y, near.triangle, near.point);
         if (ny.isZero()) continue;
+        gap = (p - near.point).dot(ny) < 0.0 ? -near.distance : near.distance;
+        error = chord_error(y, near.triangle, y_deflection);
       }
       if (nx.dot(ny) > -opposed) continue;
       // The flatter side's normal (a normal step less than half the other's); else the analytic
@@ -215,7 +242,7 @@ void sample(const Side& x, const Side& y, double slack, double angular_tolerance
           y_flatter || (!x_flatter && y.freeform == nullptr && x.freeform != nullptr);
       const Vec3 n = use_y ? ny : nx;
       const bool n_is_a = use_y ? y.a : x.a;
-      out.push_back({p, n_is_a ? n : Vec3(-n)});
+      out.push_back({p, n_is_a ? n : Vec3(-n), gap, error});
     }
   }
 }
@@ -276,10 +303,23 @@ void freeform_contact(const RuleContext& c, int face_a, int face_b, const Triang
     if (s->freeform != nullptr && s->freeform->vertices.empty()) return;  // no exact normals
   }
   const double slack = c.tolerance + c.a.deflection + c.b.deflection;
+  std::vector<Sample> candidates;
+  sample(a, b, slack, c.b.deflection, c.angular_tolerance, candidates);
+  sample(b, a, slack, c.a.deflection, c.angular_tolerance, candidates);
+  if (candidates.empty()) return;
+  // Only the vertices nearest the other face touch it: those within L of the smallest gap, up to
+  // the errors of the two gaps. A conformal pair (a shaft in its bore) keeps all; a ball on a
+  // plane keeps the vertex at the bottom, not the ring of vertices a chord height above the plane,
+  // which do not touch and would stop it rolling.
+  const Sample& lowest = *std::min_element(
+      candidates.begin(), candidates.end(),
+      [](const Sample& x, const Sample& y) { return x.gap - x.error < y.gap - y.error; });
+  const double least = lowest.gap;
+  const double least_error = lowest.error;
   std::vector<Sample> samples;
-  sample(a, b, slack, c.angular_tolerance, samples);
-  sample(b, a, slack, c.angular_tolerance, samples);
-  if (samples.empty()) return;
+  for (const Sample& s : candidates) {
+    if (s.gap <= least + c.tolerance + least_error + s.error) samples.push_back(s);
+  }
   Contact contact;
   contact.type = ContactType::curved;
   contact.surfaces = {surface_type(*a.surface), surface_type(*b.surface)};

@@ -8,10 +8,11 @@
 // hand:
 //  - a box 20 × 20 × 10 standing on a box 40 × 40 × 10: the upper box can translate into the
 //    half-space z ≥ 0 (a half-space, lineality x and y, ray +z);
-//  - a ball of radius 10 centred 10 above a slab's top, touching it at one point: the ball's
-//    freedom is the half-space z ≥ 0;
+//  - a ball of radius 10 centred 10 above a slab's top, touching it at the origin: the ball's
+//    translational freedom is the half-space z ≥ 0, and as twists only v_z ≥ 0 is asked (it
+//    rolls and spins freely);
 //  - a shaft of radius 10 through a bore of radius 10 (both along z): the shaft can only slide
-//    along z (a line).
+//    along z (a line), and slide and turn about z as twists.
 // Negative cases: the upper box 1 above the lower has no contact; sunk 1 into it, it has no
 // contact and is reported as interference; so is a shaft of radius 10.5 in the bore of 10.
 #include <gtest/gtest.h>
@@ -21,6 +22,7 @@
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <TopoDS_Shape.hxx>
+#include <cmath>
 #include <gp_Ax2.hxx>
 #include <gp_Pnt.hxx>
 #include <string>
@@ -220,6 +222,13 @@ TEST(FreeformContacts, BallOnPlaneIsAHalfSpaceAsTheAnalyticModel) {
     expect_upper_half_space(freedom(g, 1));
     expect_few_constraints(g, 0, 1);
     if (variant >= 1) expect_freeform_rule(g, 0, 1);
+    // A point contact at the origin with normal +z: v_z ≥ 0 and nothing else (the ball rolls,
+    // spins and slides): a 5-D lineality and the ray v = +z.
+    const TwistCone w = twist_freedom(g, PartSet::of(2, {1}));
+    EXPECT_EQ(w.lineality.size(), 5u);
+    ASSERT_EQ(w.rays.size(), 1u);
+    EXPECT_NEAR(w.rays[0].v.z(), 1.0, 1e-6);
+    for (const Twist& l : w.lineality) EXPECT_NEAR(l.v.z(), 0.0, 1e-6);
   }
 }
 
@@ -243,6 +252,14 @@ TEST(FreeformContacts, ShaftInBoreSlidesAlongItsAxisAsTheAnalyticModel) {
     EXPECT_FALSE(t.contains(Vec3(1, 1, 0).normalized()));
     expect_few_constraints(g, 0, 1);
     if (variant >= 1) expect_freeform_rule(g, 0, 1);
+    // It slides along its axis and turns about it: a 2-D lineality of twists along z.
+    const TwistCone w = twist_freedom(g, PartSet::of(2, {1}));
+    EXPECT_EQ(w.lineality.size(), 2u);
+    EXPECT_TRUE(w.rays.empty());
+    for (const Twist& l : w.lineality) {
+      EXPECT_NEAR(std::hypot(l.v.x(), l.v.y()), 0.0, 1e-6);
+      EXPECT_NEAR(std::hypot(l.omega.x(), l.omega.y()), 0.0, 1e-6);
+    }
     EXPECT_TRUE(find_interferences(a).empty());
   }
 }
