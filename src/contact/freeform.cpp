@@ -42,6 +42,7 @@
 #include <variant>
 
 #include "contact/detail/rules.h"
+#include "grasp/geom/bvh.h"
 #include "grasp/geom/distance.h"
 
 namespace grasp::detail {
@@ -110,6 +111,7 @@ struct Side {
   const Surface* surface = nullptr;
   const FreeformSurface* freeform = nullptr;  // null for an analytic face
   std::vector<int> triangles;                 // the face's paired triangles
+  Bvh tree;                                   // over their boxes, in the order of `triangles`
   double step = 0.0;                          // the face's normal step over them
   bool a = true;                              // the face is part a's
 
@@ -124,21 +126,27 @@ struct Side {
   }
 };
 
-// The nearest of the side's triangles to p, the nearest point on it and its distance.
+// The nearest of the side's triangles to p within `reach`, the nearest point on it and its
+// distance (triangle -1 when none is within reach).
 struct Nearest {
   int triangle = -1;
   Vec3 point = Vec3::Zero();
   double distance = std::numeric_limits<double>::infinity();
 };
 
-Nearest nearest_triangle(const Side& side, const Vec3& p) {
+Nearest nearest_triangle(const Side& side, const Vec3& p, double reach) {
   Nearest best;
   const TriangleMesh& m = side.part->mesh;
-  for (int t : side.triangles) {
-    const Vec3 q = closest_point_on_triangle(p, m.corner(t, 0), m.corner(t, 1), m.corner(t, 2));
-    const double d = (q - p).norm();
-    if (d < best.distance) best = {t, q, d};
-  }
+  (void)side.tree.nearest(
+      p,
+      [&](int i) {
+        const int t = side.triangles[static_cast<std::size_t>(i)];
+        const Vec3 q = closest_point_on_triangle(p, m.corner(t, 0), m.corner(t, 1), m.corner(t, 2));
+        const double d = (q - p).norm();
+        if (d < best.distance) best = {t, q, d};
+        return d;
+      },
+      reach);
   return best;
 }
 
@@ -218,8 +226,8 @@ void sample(const Side& x, const Side& y, double slack, double y_deflection,
       const Vec3& p = m.vertices[v];
       const Vec3 nx = x.vertex_normal(v);
       if (nx.isZero()) continue;
-      const Nearest near = nearest_triangle(y, p);
-      if (near.distance > slack) continue;
+      const Nearest near = nearest_triangle(y, p, 2.0 * slack);
+      if (near.triangle < 0 || near.distance > slack) continue;
       Vec3 ny = Vec3::Zero();
       double gap = 0.0, error = 0.0;
       if (y.freeform == nullptr) {
@@ -289,6 +297,9 @@ Side make_side(const PartFeatures& f, int face, bool a, const TrianglePairs& pai
   for (const auto& [ta, tb] : pairs) s.triangles.push_back(a ? ta : tb);
   std::sort(s.triangles.begin(), s.triangles.end());
   s.triangles.erase(std::unique(s.triangles.begin(), s.triangles.end()), s.triangles.end());
+  std::vector<Box3> boxes;
+  for (int t : s.triangles) boxes.push_back(f.part->mesh.triangle_box(t));
+  s.tree = Bvh(std::move(boxes));
   s.step = normal_step(s);
   return s;
 }
