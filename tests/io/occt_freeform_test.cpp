@@ -21,10 +21,13 @@
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
+#include <TopLoc_Location.hxx>
 #include <TopoDS_Shape.hxx>
 #include <cmath>
+#include <gp_Ax1.hxx>
 #include <gp_Ax2.hxx>
 #include <gp_Pnt.hxx>
+#include <gp_Trsf.hxx>
 #include <string>
 #include <variant>
 #include <vector>
@@ -261,6 +264,48 @@ TEST(FreeformContacts, ShaftInBoreSlidesAlongItsAxisAsTheAnalyticModel) {
       EXPECT_NEAR(std::hypot(l.omega.x(), l.omega.y()), 0.0, 1e-6);
     }
     EXPECT_TRUE(find_interferences(a).empty());
+  }
+}
+
+// The B-spline ball on the slab and the B-spline shaft in its bore, both parts placed by one
+// location (a rotation by 0.7 rad about (1, 2, 3) and a shift), as a STEP assembly places its
+// components: the exact normals turn with the location, and the cones are the turned ones.
+TEST(FreeformContacts, PlacedByALocationTheConesTurnWithIt) {
+  gp_Trsf turn;
+  turn.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(1, 2, 3)), 0.7);
+  gp_Trsf shift;
+  shift.SetTranslation(gp_Vec(5, -7, 11));
+  const gp_Trsf placement = shift * turn;
+  const TopLoc_Location location(placement);
+  const gp_Dir up = gp_Dir(0, 0, 1).Transformed(placement);
+  const gp_Dir side = gp_Dir(1, 0, 0).Transformed(placement);
+  const Vec3 z(up.X(), up.Y(), up.Z()), x(side.X(), side.Y(), side.Z());
+  {
+    const Assembly a =
+        assembly({part(nurbs(box({-30, -30, -10}, {30, 30, 0})).Moved(location), "slab"),
+                  part(nurbs(ball({0, 0, 10}, 10)).Moved(location), "ball")});
+    const ConnectionGraph g = complete_assembly(a, no_clearance());
+    ASSERT_EQ(g.links.size(), 1u);
+    expect_freeform_rule(g, 0, 1);
+    const TranslationCone t = freedom(g, 1);
+    EXPECT_EQ(t.kind, TranslationCone::Kind::half_space) << to_string(t.kind);
+    EXPECT_TRUE(t.contains(z));
+    EXPECT_TRUE(t.contains(x));
+    EXPECT_TRUE(t.contains(-x));
+    EXPECT_FALSE(t.contains(-z));
+  }
+  {
+    const Assembly a = assembly({part(nurbs(housing()).Moved(location), "housing"),
+                                 part(nurbs(shaft(10, -10, 60)).Moved(location), "shaft")});
+    const ConnectionGraph g = complete_assembly(a, no_clearance());
+    ASSERT_EQ(g.links.size(), 1u);
+    expect_freeform_rule(g, 0, 1);
+    const TranslationCone t = freedom(g, 1);
+    EXPECT_EQ(t.kind, TranslationCone::Kind::line) << to_string(t.kind);
+    EXPECT_TRUE(t.contains(z));
+    EXPECT_TRUE(t.contains(-z));
+    EXPECT_FALSE(t.contains(x));
+    EXPECT_FALSE(t.contains(-x));
   }
 }
 
