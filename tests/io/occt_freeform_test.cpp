@@ -21,9 +21,13 @@
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
 #include <TopLoc_Location.hxx>
+#include <TopoDS_Compound.hxx>
 #include <TopoDS_Shape.hxx>
 #include <cmath>
+#include <filesystem>
 #include <gp_Ax1.hxx>
 #include <gp_Ax2.hxx>
 #include <gp_Pnt.hxx>
@@ -34,9 +38,11 @@
 
 #include "grasp/contact/connection_graph.h"
 #include "grasp/contact/interference.h"
+#include "grasp/io/load.h"
 #include "grasp/motion/local_freedom.h"
 #include "io/detail/csg.h"
 #include "io/detail/occt_shape.h"
+#include "support/files.h"
 
 namespace grasp {
 namespace {
@@ -307,6 +313,31 @@ TEST(FreeformContacts, PlacedByALocationTheConesTurnWithIt) {
     EXPECT_FALSE(t.contains(x));
     EXPECT_FALSE(t.contains(-x));
   }
+}
+
+// The same through a file: a BREP of the B-spline slab and ball, read by load_assembly.
+TEST(FreeformContacts, BallOnPlaneReadFromABrepFile) {
+  const test::TempDir dir("grasp_freeform");
+  const std::filesystem::path file = dir.path() / "ball-on-slab.brep";
+  BRep_Builder builder;
+  TopoDS_Compound compound;
+  builder.MakeCompound(compound);
+  builder.Add(compound, nurbs(box({-30, -30, -10}, {30, 30, 0})));
+  builder.Add(compound, nurbs(ball({0, 0, 10}, 10)));
+  ASSERT_TRUE(BRepTools::Write(compound, file.string().c_str()));
+  const LoadResult r = load_assembly(file);
+  ASSERT_EQ(r.assembly.parts.size(), 2u);
+  for (const Part& p : r.assembly.parts) {
+    const auto [freeform, faces] = freeform_faces(p);
+    EXPECT_EQ(freeform, faces) << p.name;
+  }
+  // The parts are in the file's order: the slab, then the ball.
+  EXPECT_GT(r.assembly.parts[0].mesh.bounding_box().diagonal(),
+            r.assembly.parts[1].mesh.bounding_box().diagonal());
+  const ConnectionGraph g = complete_assembly(r.assembly, no_clearance());
+  ASSERT_EQ(g.links.size(), 1u);
+  expect_freeform_rule(g, 0, 1);
+  expect_upper_half_space(freedom(g, 1));
 }
 
 TEST(FreeformContacts, NurbsBoxClearOfTheOtherHasNoContact) {
