@@ -24,10 +24,15 @@
 // plane's, so the cone is the half-space), else the analytic one (a B-spline shaft in a bore:
 // the bore's radial normal), and X's own exact normal at p between two freeform faces.
 //
-// Touching. Of these candidates only those whose gap is within L of the smallest gap, up to the
-// errors of the two gaps (0 against an analytic surface, the chord height of the nearest triangle
-// against a freeform face's triangles), are samples: at a point contact (a ball on a plane) the
-// vertices a chord height away do not touch, and as constraints they would stop the ball rolling.
+// Touching. Of these candidates, the samples are those whose gap exceeds the pair's smallest gap
+// by at most L, up to the errors of the two gaps (0 against an analytic surface, the chord height
+// of the nearest triangle against a freeform face's triangles): all vertices of a conformal
+// contact (a shaft in its bore), the vertex nearest a point of contact (a ball on a plane; the
+// vertices around it do not touch, and as constraints would stop the ball rolling). A line of
+// contact (a ball in a conical seat) may fall between the vertices: a vertex within l/2 of it (l
+// the triangles' size) is at most κ(l/2)²/2 = κl²/8 = h off the other surface (κ the curvature,
+// h the chord height), so the local minima of the gap over the face's mesh that are within h of
+// the smallest are samples too.
 //
 // Reduction. Of all samples of a face pair, at most kMaxSamples are kept, by farthest-point
 // selection in the metric |p − q| / D + |n − m| (D the samples' diameter), starting from the
@@ -113,6 +118,7 @@ struct Side {
   std::vector<int> triangles;                 // the face's paired triangles
   Bvh tree;                                   // over their boxes, in the order of `triangles`
   double step = 0.0;                          // the face's normal step over them
+  double chord = 0.0;                         // and its largest chord height (chord_error)
   bool a = true;                              // the face is part a's
 
   // The exact outward normal at mesh vertex v of the face (zero when unknown).
@@ -196,12 +202,16 @@ struct Sample {
   Vec3 normal;         // part a's outward normal
   double gap = 0.0;    // signed distance of the vertex from the other face (positive outside)
   double error = 0.0;  // how far the gap may be off: the other face's chord height there
+  double own = 0.0;    // the sampled face's chord height: how far its vertices miss a contact
+  int vertex = -1;     // the mesh vertex of the sampled face
+  bool local_minimum = false;  // no neighbour of the vertex on its face has a smaller gap by > L
 };
 
 // The largest distance of triangle t of a freeform face from its exact surface, estimated from
 // the turn of the exact normals over it (σ_t) and its longest edge l_t as l_t·sin(σ_t / 2) / 2,
 // and at most the part's mesh deflection: 0 on a flat face, the deflection on a curved one.
 double chord_error(const Side& side, int t, double deflection) {
+  if (side.freeform == nullptr && std::holds_alternative<PlanarSurface>(*side.surface)) return 0.0;
   const TriangleMesh& m = side.part->mesh;
   double step = 0.0, edge = 0.0;
   for (int k = 0; k < 3; ++k) {
@@ -215,10 +225,11 @@ double chord_error(const Side& side, int t, double deflection) {
 }
 
 // Samples of the vertices of x against the face y.
-void sample(const Side& x, const Side& y, double slack, double y_deflection,
+void sample(const Side& x, const Side& y, double slack, double y_deflection, double tolerance,
             double angular_tolerance, std::vector<Sample>& out) {
   const TriangleMesh& m = x.part->mesh;
   std::set<int> seen;
+  const std::size_t first = out.size();
   const double opposed = std::cos(std::min(angular_tolerance + x.step + y.step, 1.5));
   for (int t : x.triangles) {
     for (int v : m.triangles[t]) {
@@ -250,9 +261,26 @@ void sample(const Side& x, const Side& y, double slack, double y_deflection,
           y_flatter || (!x_flatter && y.freeform == nullptr && x.freeform != nullptr);
       const Vec3 n = use_y ? ny : nx;
       const bool n_is_a = use_y ? y.a : x.a;
-      out.push_back({p, n_is_a ? n : Vec3(-n), gap, error});
+      out.push_back({p, n_is_a ? n : Vec3(-n), gap, error, x.chord, v});
     }
   }
+  // Local minima of the gap over the face's mesh (neighbours without a gap are farther).
+  std::map<int, double> gap_of;
+  for (std::size_t i = first; i < out.size(); ++i) gap_of[out[i].vertex] = out[i].gap;
+  std::map<int, bool> minimum;
+  for (const auto& [v, g] : gap_of) minimum[v] = true;
+  for (int t : x.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const int v = m.triangles[t][k];
+      const auto it = gap_of.find(v);
+      if (it == gap_of.end()) continue;
+      for (int j = 1; j < 3; ++j) {
+        const auto w = gap_of.find(m.triangles[t][(k + j) % 3]);
+        if (w != gap_of.end() && w->second < it->second - tolerance) minimum[v] = false;
+      }
+    }
+  }
+  for (std::size_t i = first; i < out.size(); ++i) out[i].local_minimum = minimum[out[i].vertex];
 }
 
 // At most kMaxSamples of the samples, by farthest-point selection.
@@ -301,6 +329,7 @@ Side make_side(const PartFeatures& f, int face, bool a, const TrianglePairs& pai
   for (int t : s.triangles) boxes.push_back(f.part->mesh.triangle_box(t));
   s.tree = Bvh(std::move(boxes));
   s.step = normal_step(s);
+  for (int t : s.triangles) s.chord = std::max(s.chord, chord_error(s, t, f.deflection));
   return s;
 }
 
@@ -315,13 +344,12 @@ void freeform_contact(const RuleContext& c, int face_a, int face_b, const Triang
   }
   const double slack = c.tolerance + c.a.deflection + c.b.deflection;
   std::vector<Sample> candidates;
-  sample(a, b, slack, c.b.deflection, c.angular_tolerance, candidates);
-  sample(b, a, slack, c.a.deflection, c.angular_tolerance, candidates);
+  sample(a, b, slack, c.b.deflection, c.tolerance, c.angular_tolerance, candidates);
+  sample(b, a, slack, c.a.deflection, c.tolerance, c.angular_tolerance, candidates);
   if (candidates.empty()) return;
-  // Only the vertices nearest the other face touch it: those within L of the smallest gap, up to
-  // the errors of the two gaps. A conformal pair (a shaft in its bore) keeps all; a ball on a
-  // plane keeps the vertex at the bottom, not the ring of vertices a chord height above the plane,
-  // which do not touch and would stop it rolling.
+  // Only the vertices nearest the other face touch it: those within L of the smallest gap, and
+  // local minima of the gap within L plus their own face's chord height of it, up to the errors
+  // of the two gaps (see the file comment).
   const Sample& lowest = *std::min_element(
       candidates.begin(), candidates.end(),
       [](const Sample& x, const Sample& y) { return x.gap - x.error < y.gap - y.error; });
@@ -329,7 +357,8 @@ void freeform_contact(const RuleContext& c, int face_a, int face_b, const Triang
   const double least_error = lowest.error;
   std::vector<Sample> samples;
   for (const Sample& s : candidates) {
-    if (s.gap <= least + c.tolerance + least_error + s.error) samples.push_back(s);
+    const double bound = least + c.tolerance + least_error + s.error;
+    if (s.gap <= bound || (s.local_minimum && s.gap <= bound + s.own)) samples.push_back(s);
   }
   Contact contact;
   contact.type = ContactType::curved;

@@ -273,6 +273,54 @@ TEST(FreeformContacts, ShaftInBoreSlidesAlongItsAxisAsTheAnalyticModel) {
   }
 }
 
+// A 45° conical seat: a block [-20, 20]² × [0, 20] minus the cone from radius 0 at z = 10 to
+// radius 10 at z = 20. A ball of radius 5 on the axis touches it where its centre is 5 from the
+// generator: centre at z = 10 + 5√2, along the ring of radius 2.5√2 at z = 10 + 2.5√2 (as
+// BallContact.BallInAConicalSeatTouchesAlongARing has it for the exact ball). The seat's normals
+// point up and inwards at 45° from +z, so the ball leaves within the 45° cone about +z: up and
+// 26.6° off it yes, sideways and down no. The ball as B-splines touches the seat along a ring
+// that falls between its vertices; the nearest ones are its samples.
+TEST(FreeformContacts, NurbsBallInAConicalSeatLeavesWithinTheSeatsCone) {
+  detail::CsgNode block;
+  block.kind = detail::CsgKind::box;
+  block.size = Vec3(40, 40, 20);
+  block.placement.translation = Vec3(-20, -20, 0);
+  detail::CsgNode cone;
+  cone.kind = detail::CsgKind::cone;
+  cone.radius1 = 0;
+  cone.radius2 = 10;
+  cone.height = 10;
+  cone.placement.translation = Vec3(0, 0, 10);
+  detail::CsgNode seat;
+  seat.kind = detail::CsgKind::difference;
+  seat.children = {block, cone};
+  const double zc = 10.0 + 5.0 * std::sqrt(2.0);
+  const Assembly a = assembly({part(detail::build_csg(seat, {"freeform test", "seat"}), "seat"),
+                               part(nurbs(ball({0, 0, zc}, 5)), "ball")});
+  const ConnectionGraph g = complete_assembly(a, no_clearance());
+  ASSERT_EQ(g.links.size(), 1u);
+  expect_freeform_rule(g, 0, 1);
+  const Link& l = *g.find(0, 1);
+  for (const Contact& c : l.contacts) {
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+      // Near the ring, with the seat's exact normal (up and in at 45°) there.
+      const Vec3& p = c.points[i];
+      const double r = std::hypot(p.x(), p.y());
+      EXPECT_NEAR(r, 2.5 * std::sqrt(2.0), 0.5);
+      EXPECT_NEAR(c.normals[i].z(), std::sqrt(0.5), 1e-9);
+      EXPECT_NEAR(c.normals[i].dot(Vec3(-p.x(), -p.y(), 0) / r), std::sqrt(0.5), 1e-9);
+    }
+  }
+  const TranslationCone t = freedom(g, 1);
+  EXPECT_EQ(t.kind, TranslationCone::Kind::pointed) << to_string(t.kind);
+  EXPECT_TRUE(t.contains({0, 0, 1}));
+  EXPECT_TRUE(t.contains(Vec3(0.5, 0, 1).normalized()));
+  EXPECT_TRUE(t.contains(Vec3(0, -0.5, 1).normalized()));
+  EXPECT_FALSE(t.contains({1, 0, 0}));
+  EXPECT_FALSE(t.contains({0, -1, 0}));
+  EXPECT_FALSE(t.contains({0, 0, -1}));
+}
+
 // The B-spline ball on the slab and the B-spline shaft in its bore, both parts placed by one
 // location (a rotation by 0.7 rad about (1, 2, 3) and a shift), as a STEP assembly places its
 // components: the exact normals turn with the location, and the cones are the turned ones.
