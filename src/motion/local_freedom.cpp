@@ -295,6 +295,8 @@ TwistCone restricted_cone(const std::vector<PointPlaneConstraint>& constraints,
   // Rows of at most 6 entries on the stack: this runs once per subassembly tested, and heap
   // vectors made allocation the largest cost of planning (perf, 21-part transmission).
   using Row = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+  const bool identity = basis.rows() == 6 && basis.cols() == 6 && basis.isIdentity(0.0);
+  const double sin_tol = std::sin(options.angular_tolerance);
   std::vector<Row> rows;
   rows.reserve(constraints.size());
   for (const PointPlaneConstraint& c : constraints) {
@@ -305,6 +307,19 @@ TwistCone restricted_cone(const std::vector<PointPlaneConstraint>& constraints,
     // (a cylinder's row on its own axial motions) must become exactly zero.
     const double scale = row.norm() * basis.colwise().norm().maxCoeff();
     clear_roundoff(r, scale, options.relative_zero);
+    if (!identity) {
+      // Tolerant freedom on a restriction (docs/tolerances.md): where the contact point's
+      // velocity under basis motion j is within the angular tolerance of the constraint's
+      // plane, the constraint slides on that motion. A screw's basis from a fitted thread axis
+      // and a bearing's fitted bore 1e-7 off it in a mesh file otherwise lock each other. The
+      // velocity at the point, not the 6-vector, is the measure: it does not depend on where
+      // the world origin is.
+      for (Eigen::Index j = 0; j < basis.cols(); ++j) {
+        const Vec3 v = basis.col(j).head<3>(), w = basis.col(j).tail<3>();
+        const double speed = (v + w.cross(c.point)).norm() * c.normal.norm();
+        if (std::abs(r[j]) <= sin_tol * speed) r[j] = 0.0;
+      }
+    }
     rows.push_back(r);
   }
   const std::vector<Row> merged = merge_directions(rows, options.angular_tolerance);
@@ -312,7 +327,6 @@ TwistCone restricted_cone(const std::vector<PointPlaneConstraint>& constraints,
   for (std::size_t i = 0; i < merged.size(); ++i) a.row(static_cast<Eigen::Index>(i)) = merged[i];
   // Snapping works on twist rows in world coordinates; a restriction basis (the §3.3.3 special
   // cases) has its axial contact's slide exactly already.
-  const bool identity = basis.rows() == 6 && basis.cols() == 6 && basis.isIdentity(0.0);
   const ExactCone cone = cached_cone(a, identity, options).cone;
   std::vector<VectorXd> lin, rays;
   for (const VectorXd& l : cone.lineality) lin.push_back(basis * l);

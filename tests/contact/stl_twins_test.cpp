@@ -148,8 +148,14 @@ TEST(StlTwinBearing, GroovesAreToriAndEveryBallTouchesBothRings) {
 class StlTwinPlan : public testing::TestWithParam<const char*> {};
 
 // The twin plans like the original: the same AND/OR graph (tree count) and a sequence of the
-// same length.
+// same length. The transmission's twin first gave 8650 AND-trees instead of 9296: its retaining
+// nut's thread axis, fitted to facets, is 1e-7 off the fitted bores of the rear bearing and oil
+// seal, and the output shaft could not unscrew (docs/tolerances.md, "Sliding within the angular
+// tolerance", restricted motions).
 TEST_P(StlTwinPlan, SameAndOrGraphAsTheOriginal) {
+  const std::string file = GetParam();
+  if (kReduced && (file.starts_with("doorbell") || file.starts_with("transmission")))
+    GTEST_SKIP() << "Release only: the larger products' interference checks";
   const Assembly exact = product(GetParam());
   test::TempDir dir("grasp_stl_twin");
   const Assembly twin = stl_twin(exact, dir);
@@ -183,10 +189,14 @@ TEST(StlTwinBearingPlan, AngularTwinComesApartLikeTheOriginal) {
 
 INSTANTIATE_TEST_SUITE_P(Products, StlTwinPlan,
                          testing::Values("simple.grasp.json", "crate.grasp.json",
-                                         "clevis.grasp.json"),
+                                         "clevis.grasp.json", "doorbell.grasp.json",
+                                         "transmission-11.grasp.json"),
                          [](const testing::TestParamInfo<const char*>& param) {
                            std::string n = param.param;
-                           return n.substr(0, n.find('.'));
+                           n = n.substr(0, n.find('.'));
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
                          });
 
 INSTANTIATE_TEST_SUITE_P(Products, StlTwin,
