@@ -17,7 +17,8 @@
 //     - then the axis' position, the radius (and for a cone the slope) by least squares on the
 //       vertices: an algebraic circle fit of the vertices projected along the axis as the start,
 //       refined by Gauss-Newton on the radial residuals |x − c| − (k t + b) (k = 0 for a
-//       cylinder);
+//       cylinder), and then once more with the axis direction free too (the normals' estimate
+//       is biased by irregular triangles);
 //     - sphere: an algebraic sphere fit of the vertices, refined by Gauss-Newton on |v − c| − R;
 //     - torus: the normal lines of a surface of revolution meet its axis, so the axis is the line
 //       that best meets the facets' normal lines (linear in its Plücker coordinates); in the
@@ -200,13 +201,13 @@ AngularRange vertex_angles(const TriangleMesh& mesh, const Group& g, const Vec3&
 // Axisymmetric fit: a cylinder (cone = false) or a cone about the axis direction `a`.
 std::optional<Fit> fit_axisymmetric(const TriangleMesh& mesh, const Group& g, const Normals& nm,
                                     Vec3 a, bool cone) {
-  const auto [e1, e2] = plane_frame(a);
+  const auto [u1, u2] = plane_frame(a);
   const std::size_t nv = g.vertices.size();
   std::vector<Vec2> q(nv);
   std::vector<double> t(nv);
   for (std::size_t i = 0; i < nv; ++i) {
     const Vec3& v = mesh.vertices[g.vertices[i]];
-    q[i] = {e1.dot(v), e2.dot(v)};
+    q[i] = {u1.dot(v), u2.dot(v)};
     t[i] = a.dot(v);
   }
   const std::optional<Vec2> start = algebraic_circle_center(q);
@@ -258,8 +259,61 @@ std::optional<Fit> fit_axisymmetric(const TriangleMesh& mesh, const Group& g, co
     p += delta;
     if (delta.norm() <= 1e-15 * (1.0 + p.norm())) break;
   }
-  const Vec2 c2(p(0), p(1));
-  const Vec3 foot = c2.x() * e1 + c2.y() * e2;  // axis point with a·foot = 0
+  // The axis direction from the normals is biased where the triangles are irregular (the saddle
+  // ends of a pin's hole through a round piston leave it 6e-5 rad off, and the hole 3e-4 off its
+  // pin): refine it with the rest, by Gauss-Newton over (cx, cy, b[, k], α, β), the axis
+  // a + α u1 + β u2 through cx u1 + cy u2 (numeric Jacobian; the residuals are smooth).
+  Vec3 foot = p(0) * u1 + p(1) * u2;  // axis point with a·foot = 0
+  {
+    const int nq = np + 2;
+    Eigen::VectorXd x(nq);
+    x.head(np) = p;
+    x(np) = 0.0;
+    x(np + 1) = 0.0;
+    const auto residuals = [&](const Eigen::VectorXd& y, Eigen::VectorXd& r) {
+      const Vec3 ax = (a + y(np) * u1 + y(np + 1) * u2).normalized();
+      const Vec3 c = y(0) * u1 + y(1) * u2;
+      const double k = cone ? y(3) : 0.0;
+      for (std::size_t i = 0; i < nv; ++i) {
+        const Vec3 d = mesh.vertices[g.vertices[i]] - c;
+        const double along = ax.dot(d);
+        r(static_cast<Eigen::Index>(i)) = (d - along * ax).norm() - (k * along + y(2));
+      }
+    };
+    Eigen::VectorXd r0(nv), r1(nv), r2(nv);
+    Eigen::MatrixXd jn(nv, nq);
+    const double scale = std::max(1.0, std::abs(p(2)));
+    for (int step = 0; step < kGaussNewtonSteps; ++step) {
+      residuals(x, r0);
+      for (int j = 0; j < nq; ++j) {
+        const double h = (j >= np ? 1e-7 : 1e-7 * scale);
+        Eigen::VectorXd y = x;
+        y(j) += h;
+        residuals(y, r1);
+        y(j) -= 2 * h;
+        residuals(y, r2);
+        jn.col(j) = (r1 - r2) / (2 * h);
+      }
+      const Eigen::VectorXd delta = (jn.transpose() * jn).ldlt().solve(-(jn.transpose() * r0));
+      if (!delta.allFinite()) break;
+      Eigen::VectorXd y = x + delta;
+      residuals(y, r1);
+      if (r1.squaredNorm() > r0.squaredNorm()) break;  // no better: keep what we have
+      x = y;
+      if (delta.norm() <= 1e-13 * (1.0 + x.norm())) break;
+    }
+    if (x(np) != 0.0 || x(np + 1) != 0.0) {
+      const Vec3 ax = (a + x(np) * u1 + x(np + 1) * u2).normalized();
+      const Vec3 c = x(0) * u1 + x(1) * u2;
+      a = ax;
+      foot = c - a.dot(c) * a;  // the axis point with a·foot = 0 again
+      // b is the radius at t = a·(v − c) = a·v − a·c: re-base it on t = a·v.
+      if (cone) x(2) -= x(3) * a.dot(c);
+      p = x.head(np);
+      for (std::size_t i = 0; i < nv; ++i) t[i] = a.dot(mesh.vertices[g.vertices[i]]);
+    }
+  }
+  const auto [e1, e2] = plane_frame(a);
   // Outward normals point away from the axis on a shaft, towards it in a hole.
   double outward = 0.0;
   for (std::size_t i = 0; i < nm.n.size(); ++i) {

@@ -74,7 +74,14 @@ TEST_P(StlTwin, SameLinksAndContactTypesAsTheOriginal) {
   const ConnectionGraph ge = complete_assembly(exact, o);
   const ConnectionGraph gt = complete_assembly(twin, o);
   EXPECT_EQ(links_by_name(twin, gt), links_by_name(exact, ge));
-  if (kReduced && std::string(GetParam()).starts_with("bearing")) return;
+  // Sanitizers: the interference check of the original products only (the others' fine meshes
+  // make it slow there; Release checks them all).
+  const std::string file = GetParam();
+  const bool original = file == "simple.grasp.json" || file == "crate.grasp.json" ||
+                        file == "clevis.grasp.json" || file == "doorbell.grasp.json" ||
+                        file == "friction-tester.grasp.json" ||
+                        file == "transmission-11.grasp.json";
+  if (kReduced && !original) return;
   EXPECT_TRUE(find_interferences(twin).empty());
 }
 
@@ -199,11 +206,18 @@ INSTANTIATE_TEST_SUITE_P(Products, StlTwinPlan,
                            return n;
                          });
 
+// Every bundled product. The model engines' twins first missed the piston's wrist pin and the
+// liner's bore in the crankcase: the axis of a short hole with irregular triangles at its saddle
+// ends, taken from the facet normals alone, was 6e-5 rad off and the hole 3e-4 off its pin, more
+// than the fit errors allow; the axis is now refined with the rest of the fit.
 INSTANTIATE_TEST_SUITE_P(Products, StlTwin,
                          testing::Values("simple.grasp.json", "crate.grasp.json",
                                          "clevis.grasp.json", "doorbell.grasp.json",
                                          "friction-tester.grasp.json", "transmission-11.grasp.json",
-                                         "bearing.grasp.json", "bearing-angular.grasp.json"),
+                                         "bearing.grasp.json", "bearing-angular.grasp.json",
+                                         "doorbell-17.grasp.json", "model-engine-12.grasp.json",
+                                         "model-engine-30.grasp.json", "model-engine-42.grasp.json",
+                                         "transmission-21.grasp.json"),
                          [](const testing::TestParamInfo<const char*>& param) {
                            std::string n = param.param;
                            n = n.substr(0, n.find('.'));
