@@ -133,7 +133,9 @@ TEST(SoupInterference, TouchingIsAPlanarContactAsForTheCleanBoxes) {
       load_obj("clean-touch.obj", clean(box_quads({0, 0, 0}, {10, 10, 10})),
                clean(box_quads({10, -10, -10}, {30, 20, 20})));
   EXPECT_TRUE(originals.warnings.empty());
-  const Contact* k = only_planar(complete_assembly(originals.assembly));
+  // The graph outlives the pointer into it (a temporary here was a use after free under ASan).
+  const ConnectionGraph go = complete_assembly(originals.assembly);
+  const Contact* k = only_planar(go);
   ASSERT_NE(k, nullptr);
   EXPECT_NEAR(c->area, k->area, 1e-3);
   EXPECT_EQ(c->points.size(), k->points.size());
