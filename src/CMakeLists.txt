@@ -64,6 +64,7 @@ add_library(grasp::contact ALIAS grasp_contact)
 # Directional blocking graphs and their partitionings (thesis ch. 4).
 add_library(grasp_blocking
   blocking/blocking_graph.cpp
+  blocking/ndbg.cpp
 )
 target_link_libraries(grasp_blocking PUBLIC grasp::model PRIVATE grasp_warnings)
 add_library(grasp::blocking ALIAS grasp_blocking)

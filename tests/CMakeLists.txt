@@ -43,8 +43,9 @@ grasp_test(grasp_geom_tests
 )
 grasp_test(grasp_blocking_tests
   blocking/blocking_graph_test.cpp
+  blocking/ndbg_test.cpp
 )
-target_link_libraries(grasp_blocking_tests PRIVATE grasp::blocking)
+target_link_libraries(grasp_blocking_tests PRIVATE grasp::blocking gmpxx gmp)
 grasp_test(grasp_io_tests
   io/mesh_reader_test.cpp
   io/curved_facets_test.cpp

@@ -69,7 +69,8 @@ void add_plan_command(CLI::App& app, PlanArgs& args) {
       "plan", "Plan the assembly: every feasible sequence as an AND/OR graph (thesis ch. 3)");
   add_input_file_option(*cmd, args.input);
   cmd->add_option("--method", args.method,
-                  "How subassemblies are split: generate-test (thesis fig. 3.8)")
+                  "How subassemblies are split: generate-test (thesis fig. 3.8) or partition "
+                  "(the non-directional blocking graph, ch. 4; translations and hybrid motions)")
       ->type_name("M")
       ->capture_default_str();
   cmd->add_option("--motions", args.motions,
@@ -119,6 +120,11 @@ int run_plan(const PlanArgs& args, const Console& console) {
   PlanRequest request;
   request.method = parse_method(args.method);
   request.separable.motions = parse_motion_model(args.motions);
+  if (request.method == Method::partition && request.separable.motions == MotionModel::rigid)
+    throw UsageError(
+        "--method partition finds translations and the screws and rotations of threaded and "
+        "cylindrical contacts (--motions translations or hybrid); --motions rigid needs "
+        "--method generate-test");
   request.graph = parse_graph_mode(args.graph);
   request.decompose.connected = !args.no_connected;
   request.prefer = parse_sequence_preference(args.prefer);

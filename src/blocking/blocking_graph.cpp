@@ -188,8 +188,8 @@ PartSet parts_of(const ReducedGraph& r, const NodeSet& nodes) {
 
 // ALL-REDUCED (fig. 4.5): every directed partitioning (S1 ⊇ s1 closed under PRED, S2 ⊇ s2 closed
 // under SUCC); reports S2, which nothing leaves.
-void all_reduced(const ReducedGraph& r, Closures& cl, const NodeSet& s1, const NodeSet& s2,
-                 const std::function<void(const PartSet&)>& report) {
+bool all_reduced(const ReducedGraph& r, Closures& cl, const NodeSet& s1, const NodeSet& s2,
+                 const std::function<bool(const PartSet&)>& report) {
   const std::size_t k = r.members.size();
   std::size_t pivot = k;
   for (std::size_t c = 0; c < k && pivot == k; ++c)
@@ -197,22 +197,22 @@ void all_reduced(const ReducedGraph& r, Closures& cl, const NodeSet& s1, const N
   if (pivot == k) {
     const bool any1 = std::find(s1.begin(), s1.end(), 1) != s1.end();
     const bool any2 = std::find(s2.begin(), s2.end(), 1) != s2.end();
-    if (any1 && any2) report(parts_of(r, s2));
-    return;
+    return !(any1 && any2) || report(parts_of(r, s2));
   }
   NodeSet with = s1;
   cl.add_pred(static_cast<int>(pivot), with);
-  all_reduced(r, cl, with, s2, report);
+  if (!all_reduced(r, cl, with, s2, report)) return false;
   NodeSet without = s2;
   cl.add_succ(static_cast<int>(pivot), without);
-  all_reduced(r, cl, s1, without, report);
+  return all_reduced(r, cl, s1, without, report);
 }
 
 struct ConnSearch {
   const ReducedGraph& r;
   std::vector<std::vector<int>> adjacent;  // per node, distinct neighbouring nodes in C(A)
   Closures cl;
-  const std::function<void(const PartSet&)>& report;
+  const std::function<bool(const PartSet&)>& report;
+  bool stopped = false;
 
   // Nodes outside `s` adjacent to it.
   std::vector<int> neighbours_of(const NodeSet& s) const {
@@ -232,6 +232,7 @@ struct ConnSearch {
 
   // CONN-REDUCED (fig. 4.6).
   void conn_reduced(NodeSet s1, NodeSet s2) {
+    if (stopped) return;
     const std::size_t k = s1.size();
     // Connected components of A ∖ S1.
     std::vector<int> comp(k, -1);
@@ -263,8 +264,12 @@ struct ConnSearch {
     }
     NodeSet rest(k, 0);
     for (std::size_t c = 0; c < k; ++c) rest[c] = s1[c] ? 0 : 1;
-    report(parts_of(r, rest));
+    if (!report(parts_of(r, rest))) {
+      stopped = true;
+      return;
+    }
     for (const int n : neighbours_of(s1)) {
+      if (stopped) return;
       if (s2[static_cast<std::size_t>(n)]) continue;
       NodeSet grown = s1;
       cl.add_pred(n, grown);
@@ -278,18 +283,34 @@ struct ConnSearch {
 
 void all_subassemblies(const ReducedGraph& r,
                        const std::function<void(const PartSet&)>& free_along_d) {
+  all_subassemblies_until(r, [&](const PartSet& s) {
+    free_along_d(s);
+    return true;
+  });
+}
+
+bool all_subassemblies_until(const ReducedGraph& r,
+                             const std::function<bool(const PartSet&)>& free_along_d) {
   const std::size_t k = r.members.size();
-  if (k < 2) return;
+  if (k < 2) return true;
   Closures cl(r);
-  all_reduced(r, cl, NodeSet(k, 0), NodeSet(k, 0), free_along_d);
+  return all_reduced(r, cl, NodeSet(k, 0), NodeSet(k, 0), free_along_d);
 }
 
 void conn_subassemblies(const ReducedGraph& r, const std::vector<PartSet>& neighbours,
                         const std::function<void(const PartSet&)>& free_along_d) {
+  conn_subassemblies_until(r, neighbours, [&](const PartSet& s) {
+    free_along_d(s);
+    return true;
+  });
+}
+
+bool conn_subassemblies_until(const ReducedGraph& r, const std::vector<PartSet>& neighbours,
+                              const std::function<bool(const PartSet&)>& free_along_d) {
   const std::size_t k = r.members.size();
   if (static_cast<int>(neighbours.size()) != r.parts)
     throw Error("conn_subassemblies: one neighbour set per part needed");
-  if (k < 2) return;
+  if (k < 2) return true;
   ConnSearch search{r, std::vector<std::vector<int>>(k), Closures(r), free_along_d};
   for (int p = 0; p < r.parts; ++p) {
     const int c = r.node_of[static_cast<std::size_t>(p)];
@@ -312,14 +333,14 @@ void conn_subassemblies(const ReducedGraph& r, const std::vector<PartSet>& neigh
   // by the brute-force test.)
   NodeSet s3(k, 0);
   bool s3_empty = true;
-  for (std::size_t ni = 0; ni < k; ++ni) {
+  for (std::size_t ni = 0; ni < k && !search.stopped; ++ni) {
     if (s3[ni]) continue;
     NodeSet s1(k, 0);
     search.cl.add_pred(static_cast<int>(ni), s1);
     if (!s3_empty) {
       search.conn_reduced(s1, s3);
     } else {
-      for (;;) {
+      while (!search.stopped) {
         const std::vector<int> around = search.neighbours_of(s1);
         if (around.empty()) break;
         const int nj = around.front();
@@ -334,6 +355,7 @@ void conn_subassemblies(const ReducedGraph& r, const std::vector<PartSet>& neigh
     search.cl.add_succ(static_cast<int>(ni), s3);
     s3_empty = false;
   }
+  return !search.stopped;
 }
 
 }  // namespace grasp

@@ -5,6 +5,7 @@ add_library(grasp_plan
   and_or_graph.cpp
   sequence_choice.cpp
   partitionings.cpp
+  partition.cpp
   decomposer.cpp
   expand.cpp
   path_planner.cpp
@@ -12,6 +13,6 @@ add_library(grasp_plan
   planner.cpp
 )
 target_include_directories(grasp_plan PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(grasp_plan PUBLIC grasp::motion grasp::sweep gmpxx gmp
+target_link_libraries(grasp_plan PUBLIC grasp::motion grasp::sweep grasp::blocking gmpxx gmp
                       PRIVATE grasp_warnings nlohmann_json::nlohmann_json)
 add_library(grasp::plan ALIAS grasp_plan)

@@ -73,12 +73,42 @@ DecomposeOutcome GenerateTestDecomposer::decompose(const PartSet& node,
   return r;
 }
 
+DecomposeOutcome PartitionDecomposer::decompose(const PartSet& node,
+                                                 SeparabilityTest& separability,
+                                                 PartitionSink& sink) {
+  check_node(node);
+  const PlanningContext& ctx = context();
+  PartitionOptions o;
+  o.connected = ctx.request().decompose.connected;
+  o.motions = ctx.request().separable.motions;
+  o.angular_tolerance = ctx.freedom().angular_tolerance;
+  o.relative_zero = ctx.freedom().relative_zero;
+  DecomposeOutcome r;
+  const PartSet lowest_side = [&] {
+    PartSet s(node.universe());
+    s.insert(node.members().front());
+    return s;
+  }();
+  partition(
+      ctx.graph(), node, o,
+      [&](const PartSet& moving, const PartSet& still, const Twist&) {
+        // As CONN-PARTITIONINGS gives them: the node's lowest part in the second set.
+        const bool moving_has_lowest = moving.contains(lowest_side.members().front());
+        const Partitioning p{moving_has_lowest ? still : moving, moving_has_lowest ? moving : still};
+        return test_candidate(p, ctx, separability, sink, r);
+      },
+      &r.stats.partition);
+  return r;
+}
+
 std::vector<std::string> decomposer_names() { return method_names(); }
 
 std::unique_ptr<Decomposer> make_decomposer(Method method, PlanningContext& context) {
   switch (method) {
     case Method::generate_test:
       return std::make_unique<GenerateTestDecomposer>(context);
+    case Method::partition:
+      return std::make_unique<PartitionDecomposer>(context);
   }
   throw Error("make_decomposer: unknown method");
 }

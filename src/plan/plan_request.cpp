@@ -24,14 +24,19 @@ std::string_view to_string(Method method) {
   switch (method) {
     case Method::generate_test:
       return "generate-test";
+    case Method::partition:
+      return "partition";
   }
   return "?";
 }
 
-std::vector<std::string> method_names() { return {std::string(to_string(Method::generate_test))}; }
+std::vector<std::string> method_names() {
+  return {std::string(to_string(Method::generate_test)), std::string(to_string(Method::partition))};
+}
 
 Method parse_method(std::string_view name) {
-  if (name == to_string(Method::generate_test)) return Method::generate_test;
+  for (Method m : {Method::generate_test, Method::partition})
+    if (name == to_string(m)) return m;
   std::string known;
   for (const std::string& n : method_names()) known += (known.empty() ? "" : ", ") + n;
   throw Error("unknown decomposition method '" + std::string(name) + "' (known: " + known + ")");

@@ -892,8 +892,10 @@ TEST(CliPlan, MisplacedThreadIsWarned) {
 TEST(CliPlan, BadOptionsAreUsageErrors) {
   expect_bad_input(run_cli({"plan", crate(), "--motions", "wiggle"}), {"--motions"});
   expect_bad_input(run_cli({"plan", crate(), "--graph", "some"}), {"--graph"});
-  expect_bad_input(run_cli({"plan", crate(), "--method", "partition"}),
-                   {"partition", "generate-test"});
+  expect_bad_input(run_cli({"plan", crate(), "--method", "sweepline"}),
+                   {"sweepline", "partition", "generate-test"});
+  expect_bad_input(run_cli({"plan", crate(), "--method", "partition", "--motions", "rigid"}),
+                   {"--method partition", "--motions rigid", "generate-test"});
   expect_bad_input(run_cli({"plan", crate(), "--path-planner", "oracle", "--quiet"}),
                    {"oracle", "ask"});
   expect_bad_input(run_cli({"plan", crate(), "--tolerance", "-1"}), {"--tolerance"});

@@ -3,6 +3,7 @@ grasp_test(grasp_plan_tests
   sequence_choice_test.cpp
   partitionings_test.cpp
   decomposer_test.cpp
+  partition_test.cpp
   expand_test.cpp
   path_planner_test.cpp
   geometric_plan_test.cpp
@@ -15,4 +16,4 @@ grasp_test(grasp_plan_tests
   cosmetic_thread_test.cpp
   tolerances_test.cpp
 )
-target_link_libraries(grasp_plan_tests PRIVATE grasp::plan)
+target_link_libraries(grasp_plan_tests PRIVATE grasp::plan gmpxx gmp)

@@ -64,12 +64,17 @@ INSTANTIATE_TEST_SUITE_P(
                                         [](PlanningContext& c) {
                                           return make_decomposer("generate-test", c);
                                         }},
+                      DecomposerFactory{"partition",
+                                        [](PlanningContext& c) {
+                                          return make_decomposer("partition", c);
+                                        }},
                       DecomposerFactory{"subsets",
                                         [](PlanningContext& c) -> std::unique_ptr<Decomposer> {
                                           return std::make_unique<SubsetsDecomposer>(c);
                                         }}),
     [](const ::testing::TestParamInfo<DecomposerFactory>& i) {
-      return i.param.name == "generate-test" ? std::string("GenerateTest") : std::string("Mock");
+      if (i.param.name == "generate-test") return std::string("GenerateTest");
+      return i.param.name == "partition" ? std::string("Partition") : std::string("Mock");
     });
 
 namespace {
@@ -197,7 +202,9 @@ TEST(GenerateTest, ByName) {
   EXPECT_EQ(make_decomposer("generate-test", ctx)->name(), "generate-test");
   EXPECT_EQ(make_decomposer(Method::generate_test, ctx)->name(), "generate-test");
   EXPECT_THROW((void)make_decomposer("partition-ish", ctx), Error);
-  EXPECT_EQ(decomposer_names(), std::vector<std::string>{"generate-test"});
+  EXPECT_EQ(decomposer_names(), (std::vector<std::string>{"generate-test", "partition"}));
+  EXPECT_EQ(make_decomposer("partition", ctx)->name(), "partition");
+  EXPECT_EQ(parse_method("partition"), Method::partition);
   EXPECT_EQ(parse_method("generate-test"), Method::generate_test);
   EXPECT_EQ(to_string(Method::generate_test), "generate-test");
 }

@@ -43,7 +43,8 @@ class BlockingGraph {
   void add(int id, int delta);
   [[nodiscard]] int weight(int id) const { return weight_[id]; }
   [[nodiscard]] bool present(int id) const { return weight_[id] > 0; }
-  // The heads of the present arcs out of part i, in no particular order.
+  // The ids of the present arcs out of part i (arc(id).second is the head), in no particular
+  // order.
   [[nodiscard]] const std::vector<int>& successors(int i) const { return out_[i]; }
   [[nodiscard]] int present_arcs() const { return present_; }
 
@@ -104,5 +105,12 @@ void all_subassemblies(const ReducedGraph& r,
 // graph must be connected). Each set once.
 void conn_subassemblies(const ReducedGraph& r, const std::vector<PartSet>& neighbours,
                         const std::function<void(const PartSet&)>& free_along_d);
+
+// The same two enumerations, stopping as soon as the callback returns false; they return
+// false then, true when every set was reported.
+bool all_subassemblies_until(const ReducedGraph& r,
+                             const std::function<bool(const PartSet&)>& free_along_d);
+bool conn_subassemblies_until(const ReducedGraph& r, const std::vector<PartSet>& neighbours,
+                              const std::function<bool(const PartSet&)>& free_along_d);
 
 }  // namespace grasp

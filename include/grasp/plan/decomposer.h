@@ -17,6 +17,13 @@
 // "generate-test" is DECOMPOSE of fig. 3.8: generate the candidate partitionings
 // (CONN-PARTITIONINGS in its order, or all of them when `connected` is false) and pass on those
 // the SeparabilityTest accepts. Its cost is the number of candidates examined times one test.
+//
+// "partition" is PARTITION of ch. 4 (grasp/plan/partition.h): the candidates are the locally
+// free partitionings the node's non-directional blocking graph gives — translations and, with
+// hybrid motions, the screws and rotations of threaded and cylindrical contacts — each tested by
+// the same SeparabilityTest. Every partitioning SEPARABLE accepts has a locally free side, so the
+// feasible set is generate-and-test's; the cost no longer grows with the number of cut-sets.
+// Translations and hybrid motions only (the rigid model throws grasp::Error).
 #pragma once
 
 #include <cstdint>
@@ -29,6 +36,7 @@
 
 #include "grasp/model/motion.h"
 #include "grasp/model/part_set.h"
+#include "grasp/plan/partition.h"
 #include "grasp/plan/planning_context.h"
 #include "grasp/plan/separability.h"
 
@@ -62,6 +70,7 @@ class PartitionCallback final : public PartitionSink {
 
 struct DecomposeStats {
   std::uint64_t candidates = 0;  // partitionings examined (SEPARABLE calls)
+  PartitionStats partition;      // the partition method's NDBG counters (zero otherwise)
 };
 
 // How one streamed DECOMPOSE ended.
@@ -123,6 +132,15 @@ class GenerateTestDecomposer final : public Decomposer {
  public:
   using Decomposer::Decomposer;
   [[nodiscard]] std::string_view name() const override { return "generate-test"; }
+  [[nodiscard]] DecomposerSpecs specs() const override { return {true}; }
+  DecomposeOutcome decompose(const PartSet& node, SeparabilityTest& separability,
+                             PartitionSink& sink) override;
+};
+
+class PartitionDecomposer final : public Decomposer {
+ public:
+  using Decomposer::Decomposer;
+  [[nodiscard]] std::string_view name() const override { return "partition"; }
   [[nodiscard]] DecomposerSpecs specs() const override { return {true}; }
   DecomposeOutcome decompose(const PartSet& node, SeparabilityTest& separability,
                              PartitionSink& sink) override;

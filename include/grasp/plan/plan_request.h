@@ -29,8 +29,9 @@ class PathPlanner;
 // DECOMPOSE methods (`--method`): how a subassembly's feasible partitionings are found.
 enum class Method {
   generate_test,  // generate the candidates (CONN-PARTITIONINGS), test each (fig. 3.8)
+  partition,      // candidates from the non-directional blocking graph (PARTITION, ch. 4)
 };
-// "generate-test".
+// "generate-test", "partition".
 [[nodiscard]] std::string_view to_string(Method method);
 // The method of that name; throws grasp::Error naming the known ones otherwise.
 [[nodiscard]] Method parse_method(std::string_view name);

@@ -1,0 +1,129 @@
+// The non-directional blocking graph for translations (thesis §4.2.2–4.2.3): the arrangement of
+// the constraint great circles on the sphere of directions, and the directional blocking graph
+// (DBG) of each of its cells — vertices, edges and faces, since a part may be free only along an
+// arc of a great circle or along a single direction.
+//
+//   std::vector<grasp::DirectionalConstraint> cs = {{0, 1, {0, 0, 1}}, {1, 0, {0, 0, -1}}};
+//   grasp::TranslationNdbg ndbg(2, {{0, 1}, {1, 0}}, cs);
+//   ndbg.traverse([](const grasp::NdbgCell& cell, const grasp::BlockingGraph& dbg) {
+//     ... cell.kind, cell.direction, dbg.present_arcs() ...
+//     return true;                                       // false stops the traversal
+//   });
+//
+// Construction merges the constraint normals that agree within the angular tolerance into one
+// circle (docs/design.md, "The non-directional blocking graph"): a normal within the tolerance
+// of an earlier circle's normal, or of its opposite, lies on that circle. The arrangement is then
+// exact: every decision is the sign of a 3 × 3 determinant of input vectors, evaluated in double
+// precision with an error bound and in exact rational arithmetic when the bound does not settle
+// it. There is no planar sweep: each circle's vertices are its crossings with the other circles,
+// sorted exactly by angle about its normal, so the arrangement is O(k²) vertices found in
+// O(k² log k) time for k circles. The traversal walks every circle once, the DBG of its first
+// vertex set from the signs of every circle there and each next cell's DBG by the crossing rules
+// (one circle changes sign: the weights of its constraints change by one), O(k²) weight changes
+// over the whole arrangement.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <utility>
+#include <vector>
+
+#include "grasp/blocking/blocking_graph.h"
+#include "grasp/geom/types.h"
+#include "grasp/model/tolerances.h"
+
+namespace grasp {
+
+// Part `moving`, translating along d while part `still` stays, violates the constraint when
+// normal·d < 0 (the point-plane convention of the connection graph, translational half).
+struct DirectionalConstraint {
+  int moving = -1, still = -1;
+  Vec3 normal = Vec3::Zero();
+};
+
+struct NdbgOptions {
+  // Normals closer than this angle (radians), or this close to opposite, share a circle.
+  double angular_tolerance = kAngularTolerance;
+  // Normal entries smaller than this fraction of the largest are round-off, cleared first.
+  double relative_zero = 1e-9;
+  // Vertices of one circle closer than this angle are walked as one (every circle through any
+  // of them sliding), the arrangement's counterpart of local freedom's sliding-axis snapping:
+  // a faceted peg's wall circles cross each other 1e-7 apart around its axis. 0: exact cells.
+  double snap_angle = 0.0;
+};
+
+struct NdbgStats {
+  int constraints = 0;    // the input's
+  int circles = 0;        // distinct great circles after merging
+  std::int64_t vertices = 0, edges = 0, faces = 0;  // of the exact arrangement
+  std::int64_t cells_visited = 0;  // by traverse(), counting a face once per bounding edge
+  std::int64_t crossings = 0;      // arc-weight changes made by the crossing rules
+  NdbgStats& operator+=(const NdbgStats& o);
+};
+
+enum class NdbgCellKind { vertex, edge, face };
+
+struct NdbgCell {
+  NdbgCellKind kind = NdbgCellKind::face;
+  // A unit direction in the cell (rounded: in a cell narrower than round-off it may lie just
+  // outside; `signs` is exact).
+  Vec3 direction = Vec3::UnitZ();
+  // The circle being walked (the edge's, the vertex's lowest one walked so far); −1 without.
+  int circle = -1;
+  // Per circle, the exact sign of circle_normal(c)·d for d in the cell (−1, 0, +1).
+  const std::vector<signed char>* signs = nullptr;
+};
+
+class TranslationNdbg {
+ public:
+  // `arcs`: the ordered part pairs that may carry weight (BlockingGraph); every constraint's
+  // (moving, still) must be one of them. Throws grasp::Error otherwise.
+  TranslationNdbg(int parts, std::vector<std::pair<int, int>> arcs,
+                  std::vector<DirectionalConstraint> constraints, const NdbgOptions& options = {});
+
+  [[nodiscard]] int parts() const { return parts_; }
+  [[nodiscard]] int circles() const { return static_cast<int>(normals_.size()); }
+  [[nodiscard]] const Vec3& circle_normal(int c) const { return normals_[c]; }
+  // The circle of constraint i, and whether its normal is the circle's (+1) or opposite (−1).
+  [[nodiscard]] int circle_of(int i) const { return circle_of_[i]; }
+  [[nodiscard]] int sign_of(int i) const { return sign_of_[i]; }
+  [[nodiscard]] const std::vector<DirectionalConstraint>& constraints() const {
+    return constraints_;
+  }
+  [[nodiscard]] const std::vector<std::pair<int, int>>& arcs() const { return arcs_; }
+
+  // Calls `visit` with every cell and its DBG: each vertex once (once per circle through it when
+  // snapping), each edge once, each face once per edge bounding it; with no circle, the one
+  // face; with one circle, its one closed edge and two faces. Vertices only when `vertices_only`
+  // (what PARTITION needs: by the thesis' Property 4.1 a set free in a cell is free at every
+  // vertex bounding it). Stops when `visit` returns false; returns false then.
+  bool traverse(const std::function<bool(const NdbgCell&, const BlockingGraph&)>& visit,
+                bool vertices_only = false);
+  [[nodiscard]] const NdbgStats& stats() const { return stats_; }
+
+ private:
+  struct Entry {  // a vertex of circle k: sign · (n_k × n_other)
+    int other;
+    int sign;
+  };
+  void set_sign(int circle, int sign, BlockingGraph& g);
+  [[nodiscard]] std::vector<std::vector<Entry>> vertex_groups(int k) const;
+  std::vector<std::vector<std::vector<Entry>>> groups_;  // per circle, its vertices in order
+
+  int parts_;
+  std::vector<std::pair<int, int>> arcs_;
+  std::vector<DirectionalConstraint> constraints_;
+  NdbgOptions options_;
+  std::vector<Vec3> normals_;                  // per circle (cleaned, unit length)
+  std::vector<int> circle_of_, sign_of_, arc_of_;  // per constraint
+  std::vector<std::vector<int>> on_circle_;    // per circle, its constraints
+  std::vector<signed char> signs_;             // the traversal's current cell
+  NdbgStats stats_;
+};
+
+// The sign (−1, 0, +1) of det[a, b, c] = a·(b × c), exactly for the double inputs.
+[[nodiscard]] int orientation(const Vec3& a, const Vec3& b, const Vec3& c);
+// The sign of a·b, exactly.
+[[nodiscard]] int dot_sign(const Vec3& a, const Vec3& b);
+
+}  // namespace grasp
