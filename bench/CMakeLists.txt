@@ -5,6 +5,7 @@ target_link_libraries(grasp_contact_bench PRIVATE grasp::core benchmark::benchma
 # The sequencer on generated and bundled products; reuses the tests' product generators.
 add_executable(grasp_plan_bench plan_bench.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/products.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/voxels.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/solids.cpp)
 target_include_directories(grasp_plan_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(grasp_plan_bench PRIVATE GRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -3,9 +3,16 @@
 // 12! AND-trees) and on the crate of fig. 1.1 (10 nodes, 6 arcs). The connection graph is
 // computed once, outside the timed loop; every iteration plans from scratch (fresh sweep and
 // freedom caches). Targets (median, Release): board, full graph < 1 s; crate < 10 ms.
+// Both DECOMPOSE methods (`generate-test`, `partition`) on the board under `--graph one` (400
+// chips < 0.5 s each) and on fig. 4.1's sandwich (tests/support/products.h) of n = 4 … 24
+// interlocked pieces: the root's partitions and the full graph, with the SEPARABLE calls made —
+// generate-and-test examines ~2^n connected partitionings per node, PARTITION the few locally
+// free ones. Targets: 18 pieces, full graph ≥ 10× faster with partition; 24-piece root < 50 ms.
 // Run through scripts/bench, which prints the tables bench/README.md quotes.
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "grasp/contact/connection_graph.h"
@@ -21,10 +28,11 @@ struct Expected {
 };
 
 void run(benchmark::State& state, const grasp::Assembly& a, grasp::GraphMode mode,
-         const Expected* expected) {
+         const Expected* expected, grasp::Method method = grasp::Method::generate_test) {
   const grasp::ConnectionGraph g = grasp::complete_assembly(a);
   grasp::PlanRequest o;
   o.graph = mode;
+  o.method = method;
   grasp::PlanResult r;
   for (auto _ : state) {
     r = grasp::plan(a, g, o);
@@ -71,6 +79,48 @@ void board_one_n(benchmark::State& state) {
   state.counters["calls_per_chip"] = state.counters["separable_calls"].value / n;
 }
 
+grasp::Method method_of(std::int64_t i) {
+  return i == 0 ? grasp::Method::generate_test : grasp::Method::partition;
+}
+
+void board_one_method(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(1));
+  run(state, grasp::test::chip_board(n), grasp::GraphMode::one, nullptr, method_of(state.range(0)));
+}
+
+grasp::Assembly sandwich(int pieces) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("grasp_bench_sandwich" + std::to_string(pieces) + ".obj");
+  std::ofstream(path) << grasp::test::to_obj(grasp::test::sandwich_voxels(pieces));
+  grasp::Assembly a = grasp::load_assembly(path).assembly;
+  std::filesystem::remove(path);
+  return a;
+}
+
+// The whole graph: root → {lid} | rest → {tray} | pieces, and the pieces stay together (n + 2
+// parts; geometric_plan_test.cpp derives the root's two partitions).
+void sandwich_full(benchmark::State& state) {
+  run(state, sandwich(static_cast<int>(state.range(1))), grasp::GraphMode::full, nullptr,
+      method_of(state.range(0)));
+}
+
+// The root alone (the thesis' "Node" time): its feasible partitions and the SEPARABLE calls.
+void sandwich_root(benchmark::State& state) {
+  const grasp::Assembly a = sandwich(static_cast<int>(state.range(1)));
+  const grasp::ConnectionGraph g = grasp::complete_assembly(a);
+  grasp::PlanRequest o;
+  o.method = method_of(state.range(0));
+  grasp::NodeDecomposition d;
+  for (auto _ : state) {
+    grasp::PlanningContext ctx(a, g, o);
+    d = grasp::decompose_node(ctx, grasp::PartSet::all(static_cast<int>(a.parts.size())));
+    benchmark::DoNotOptimize(d.result.feasible.size());
+  }
+  if (d.result.feasible.size() != 2) state.SkipWithError("the root should have two partitions");
+  state.counters["partitions"] = static_cast<double>(d.result.feasible.size());
+  state.counters["separable_calls"] = static_cast<double>(d.result.stats.candidates);
+}
+
 void crate_full(benchmark::State& state) {
   const grasp::Assembly a =
       grasp::load_assembly(GRASP_DATA_DIR "/assemblies/crate.grasp.json").assembly;
@@ -98,6 +148,26 @@ BENCHMARK(board_one_n)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(3)
     ->ReportAggregatesOnly(true);
+BENCHMARK(board_one_method)
+    ->Name("plan_one/board_method")
+    ->ArgNames({"partition", "chips"})
+    ->Args({0, 400})
+    ->Args({1, 400})
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
+// generate-test (0) up to 18 pieces (2^18 candidates per node), partition (1) up to 24.
+void sandwich_sizes(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"partition", "pieces"})
+      ->ArgsProduct({{0, 1}, {4, 8, 12, 16, 18}})
+      ->Args({1, 20})
+      ->Args({1, 24})
+      ->Unit(benchmark::kMillisecond)
+      ->Repetitions(3)
+      ->ReportAggregatesOnly(true);
+}
+BENCHMARK(sandwich_root)->Name("sandwich_root")->Apply(sandwich_sizes);
+BENCHMARK(sandwich_full)->Name("sandwich_full")->Apply(sandwich_sizes);
 BENCHMARK(crate_full)
     ->Name("plan_full/crate")
     ->Unit(benchmark::kMillisecond)

@@ -393,7 +393,10 @@ Row measure(const Example& ex, const std::string& method, double limit, int inde
     const PlanOutcome full = measured<PlanOutcome>(
         [&] { return plan_once(a, g, method, grasp::GraphMode::full, limit, hb); });
     if (full.interrupted) {
-      row.graph = "too large (" + limit_text(limit) + ")";
+      // The rate the graph grew at until the limit: how far beyond reach the full graph is.
+      const double rate = full.seconds > 0 ? static_cast<double>(full.arcs) / full.seconds : 0.0;
+      row.graph = "too large (" + limit_text(limit) + "; " +
+                  count_text(static_cast<std::int64_t>(std::llround(rate))) + " AND-arcs/s)";
       row.nodes = "≥ " + count_text(full.nodes);
       row.arcs = "≥ " + count_text(full.arcs);
       row.trees = "—";

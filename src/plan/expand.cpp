@@ -106,6 +106,7 @@ class Expander {
     ++r_.stats.nodes_expanded;
     if (sink.seen == 0 && !d.interrupted && !d.stopped && !stopped_) r_.stuck.push_back(parts);
     r_.stats.candidates += d.stats.candidates;
+    r_.stats.partition += d.stats.partition;
     for (std::string& w : d.warnings) r_.warnings.push_back(std::move(w));
     if (d.interrupted) stop();
     report(0);

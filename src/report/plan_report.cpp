@@ -281,6 +281,21 @@ ordered_json plan_json(const Assembly& assembly, const PlanResult& r,
                 {"seconds_freedom", number(s.separable.freedom_seconds, 1.0)},
                 {"seconds_sweep", number(s.separable.sweep_seconds, 1.0)},
                 {"seconds_path", number(s.separable.path_seconds, 1.0)}};
+  if (context.method == Method::partition) {
+    // PARTITION's own counters, summed over the nodes expanded (docs/cli.md).
+    const PartitionStats& p = s.expand.partition;
+    j["stats"]["partition"] = {{"circles", p.arrangement.circles},
+                               {"vertices", p.arrangement.vertices},
+                               {"edges", p.arrangement.edges},
+                               {"faces", p.arrangement.faces},
+                               {"crossings", p.arrangement.crossings},
+                               {"dbgs", p.dbgs},
+                               {"distinct_dbgs", p.distinct_dbgs},
+                               {"suggested_motions", p.suggested_motions},
+                               {"locally_free", p.locally_free},
+                               {"seconds_arrangement", number(p.arrangement_seconds, 1.0)},
+                               {"seconds_analysis", number(p.analysis_seconds, 1.0)}};
+  }
   return j;
 }
 

@@ -23,17 +23,13 @@
 #include <vector>
 
 #include "grasp/blocking/ndbg.h"
+#include "support/reduced.h"
 
 namespace grasp {
 namespace {
 
-#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
-constexpr int kArrangements = 12;
-constexpr int kDirections = 2000;
-#else
-constexpr int kArrangements = 60;
-constexpr int kDirections = 10000;
-#endif
+constexpr int kArrangements = test::kReduced ? 12 : 60;
+constexpr int kDirections = test::kReduced ? 2000 : 10000;
 
 mpq_class q(double x) { return mpq_class(x); }
 

@@ -25,6 +25,7 @@
 #include "grasp/plan/planner.h"
 #include "support/files.h"
 #include "support/solids.h"
+#include "support/reduced.h"
 
 namespace grasp {
 namespace {
@@ -33,11 +34,7 @@ using test::binary_stl;
 
 // Sanitizer and unoptimised builds skip the plan comparison (the contacts and interference
 // checks of these small products stay cheap there).
-#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
-constexpr bool kReduced = true;
-#else
-constexpr bool kReduced = false;
-#endif
+using grasp::test::kReduced;  // support/reduced.h
 
 constexpr double kNominalRadius = 3.0;   // M6
 constexpr double kTapDrillRadius = 2.5;  // (6 − 1) / 2

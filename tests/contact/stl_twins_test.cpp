@@ -20,6 +20,7 @@
 #include "grasp/plan/planner.h"
 #include "support/files.h"
 #include "support/solids.h"
+#include "support/reduced.h"
 
 namespace grasp {
 namespace {
@@ -29,11 +30,7 @@ using test::binary_stl;
 // Sanitizer and unoptimised builds run the interference check on the bearing balls' fine meshes
 // some hundred times slower (tests/plan/bearing_test.cpp): there the bearing twins are checked
 // for their links only.
-#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
-constexpr bool kReduced = true;
-#else
-constexpr bool kReduced = false;
-#endif
+using grasp::test::kReduced;  // support/reduced.h
 
 // Per link (by part names), the sorted contact types.
 std::map<std::pair<std::string, std::string>, std::vector<std::string>> links_by_name(

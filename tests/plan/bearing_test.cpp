@@ -14,6 +14,7 @@
 #include "grasp/contact/connection_graph.h"
 #include "grasp/io/load.h"
 #include "grasp/plan/planner.h"
+#include "support/reduced.h"
 
 namespace grasp {
 namespace {
@@ -21,11 +22,7 @@ namespace {
 // Sanitizer and unoptimised builds run the interference check on the balls' fine meshes some
 // hundred times slower: there the links come from the contacts alone and the STEP twins are
 // left to Release (tests/io/step_export_test.cpp compares their links in every build).
-#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
-constexpr bool kReduced = true;
-#else
-constexpr bool kReduced = false;
-#endif
+using grasp::test::kReduced;  // support/reduced.h
 
 Assembly bearing(const std::string& file) {
   return load_assembly(std::string(GRASP_DATA_DIR) + "/assemblies/" + file).assembly;

@@ -23,6 +23,7 @@
 #include "grasp/plan/planner.h"
 #include "grasp/report/connection_graph_report.h"
 #include "grasp/report/plan_report.h"
+#include "support/reduced.h"
 
 namespace grasp {
 namespace {
@@ -30,11 +31,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
-constexpr bool kReduced = true;
-#else
-constexpr bool kReduced = false;
-#endif
+using grasp::test::kReduced;  // support/reduced.h
 
 std::string fnv1a64(const std::string& s) {
   std::uint64_t h = 1469598103934665603ULL;

@@ -36,15 +36,12 @@
 #include "support/files.h"
 #include "support/motion_check.h"
 #include "support/voxels.h"
+#include "support/reduced.h"
 
 namespace grasp::plan_test {
 namespace {
 
-#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
-constexpr bool kReduced = true;
-#else
-constexpr bool kReduced = false;
-#endif
+using grasp::test::kReduced;  // support/reduced.h
 constexpr int kBoxCases = kReduced ? 60 : 1000;
 constexpr int kGraphCases = kReduced ? 10 : 100;
 constexpr int kDirections = kReduced ? 1000 : 10000;

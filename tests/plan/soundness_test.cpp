@@ -34,6 +34,7 @@
 #include "support/shapes.h"
 #include "support/solids.h"
 #include "support/voxels.h"
+#include "support/reduced.h"
 
 namespace grasp::test {
 namespace {
@@ -43,11 +44,7 @@ constexpr double kPi = 3.14159265358979323846;
 // Unoptimised or sanitizer builds run Eigen and CGAL some hundred times slower than Release; there
 // the random tests use the first cases only and the long screw motions of the examples are
 // sampled more coarsely, so that each test stays well under a minute. Release runs them all.
-#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
-constexpr bool kReduced = true;
-#else
-constexpr bool kReduced = false;
-#endif
+using grasp::test::kReduced;  // support/reduced.h
 constexpr int kVoxelCases = kReduced ? 10 : 100;          // planning and the grid oracle
 constexpr int kCheckedVoxelCases = kReduced ? 4 : 100;    // the motion checker on their arcs
 constexpr int kArcLimit = kReduced ? 40 : 300;            // arcs checked per voxel assembly

@@ -15,17 +15,14 @@
 #include "grasp/io/load.h"
 #include "grasp/plan/planner.h"
 #include "grasp/report/plan_report.h"
+#include "support/reduced.h"
 
 namespace grasp {
 namespace {
 
 namespace fs = std::filesystem;
 
-#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
-constexpr bool kReduced = true;
-#else
-constexpr bool kReduced = false;
-#endif
+using grasp::test::kReduced;  // support/reduced.h
 
 std::vector<std::string> lines_of(const std::string& s) {
   std::vector<std::string> out;

@@ -23,6 +23,7 @@
 
 #include "grasp/plan/and_or_graph.h"
 #include "grasp/plan/decomposer.h"
+#include "grasp/plan/partition.h"
 
 namespace grasp {
 
@@ -35,6 +36,7 @@ enum class ExpandStatus {
 struct ExpandStats {
   int nodes_expanded = 0;        // DECOMPOSE calls
   std::uint64_t candidates = 0;  // partitionings examined, over all nodes
+  PartitionStats partition;      // the partition method's NDBG counters, over all nodes
 };
 
 struct ExpandResult {
