@@ -121,6 +121,28 @@ void sandwich_root(benchmark::State& state) {
   state.counters["separable_calls"] = static_cast<double>(d.result.stats.candidates);
 }
 
+// The root of a bundled product (the thesis' "Node" time of Table 4.1) by either method, with
+// the SEPARABLE calls and, for partition, the NDBG's share.
+void product_root(benchmark::State& state, const char* file) {
+  const grasp::Assembly a =
+      grasp::load_assembly(std::string(GRASP_DATA_DIR "/assemblies/") + file).assembly;
+  const grasp::ConnectionGraph g = grasp::complete_assembly(a);
+  grasp::PlanRequest o;
+  o.method = method_of(state.range(0));
+  grasp::NodeDecomposition d;
+  for (auto _ : state) {
+    grasp::PlanningContext ctx(a, g, o);
+    d = grasp::decompose_node(ctx, grasp::PartSet::all(static_cast<int>(a.parts.size())));
+    benchmark::DoNotOptimize(d.result.feasible.size());
+  }
+  state.counters["partitions"] = static_cast<double>(d.result.feasible.size());
+  state.counters["separable_calls"] = static_cast<double>(d.result.stats.candidates);
+  const grasp::PartitionStats& p = d.result.stats.partition;
+  state.counters["circles"] = p.arrangement.circles;
+  state.counters["vertices"] = static_cast<double>(p.arrangement.vertices);
+  state.counters["ndbg_ms"] = 1e3 * (p.arrangement_seconds + p.analysis_seconds);
+}
+
 void crate_full(benchmark::State& state) {
   const grasp::Assembly a =
       grasp::load_assembly(GRASP_DATA_DIR "/assemblies/crate.grasp.json").assembly;
@@ -168,6 +190,15 @@ void sandwich_sizes(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK(sandwich_root)->Name("sandwich_root")->Apply(sandwich_sizes);
 BENCHMARK(sandwich_full)->Name("sandwich_full")->Apply(sandwich_sizes);
+BENCHMARK_CAPTURE(product_root, friction_tester, "friction-tester.grasp.json")
+    ->ArgName("partition")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(product_root, transmission_21, "transmission-21.grasp.json")
+    ->ArgName("partition")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(product_root, model_engine_42, "model-engine-42.grasp.json")
+    ->ArgName("partition")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(crate_full)
     ->Name("plan_full/crate")
     ->Unit(benchmark::kMillisecond)

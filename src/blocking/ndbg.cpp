@@ -171,7 +171,10 @@ TranslationNdbg::TranslationNdbg(int parts, std::vector<std::pair<int, int>> arc
     }
     circle_of_.push_back(circle);
     sign_of_.push_back(sign);
-    on_circle_[circle].push_back(static_cast<int>(circle_of_.size()) - 1);
+    std::vector<ArcCount>& counts = on_circle_[static_cast<std::size_t>(circle)];
+    auto it = std::find_if(counts.begin(), counts.end(), [arc](const ArcCount& a) { return a.arc == arc; });
+    if (it == counts.end()) it = counts.insert(counts.end(), {arc, 0, 0});
+    ++(sign > 0 ? it->plus : it->minus);
   }
   signs_.assign(normals_.size(), 0);
   const int k = circles();
@@ -241,11 +244,15 @@ std::vector<std::vector<TranslationNdbg::Entry>> TranslationNdbg::vertex_groups(
 void TranslationNdbg::set_sign(int circle, int sign, BlockingGraph& g) {
   const int old = signs_[circle];
   if (old == sign) return;
-  for (int i : on_circle_[circle]) {
-    const int s = sign_of_[i];
-    const bool was = s * old < 0, now = s * sign < 0;
-    if (was == now) continue;
-    g.add(arc_of_[i], now ? 1 : -1);
+  // Where n·d > 0 the constraints whose normal is the circle's opposite are violated, where
+  // n·d < 0 those along it.
+  const auto violated = [](const ArcCount& a, int side) {
+    return side > 0 ? a.minus : side < 0 ? a.plus : 0;
+  };
+  for (const ArcCount& a : on_circle_[static_cast<std::size_t>(circle)]) {
+    const int delta = violated(a, sign) - violated(a, old);
+    if (delta == 0) continue;
+    g.add(a.arc, delta);
     ++stats_.crossings;
   }
   signs_[circle] = static_cast<signed char>(sign);

@@ -1,5 +1,6 @@
 #include "grasp/plan/decomposer.h"
 
+#include <algorithm>
 #include <string>
 #include <utility>
 
@@ -84,20 +85,37 @@ DecomposeOutcome PartitionDecomposer::decompose(const PartSet& node,
   o.angular_tolerance = ctx.freedom().angular_tolerance;
   o.relative_zero = ctx.freedom().relative_zero;
   DecomposeOutcome r;
-  const PartSet lowest_side = [&] {
-    PartSet s(node.universe());
-    s.insert(node.members().front());
-    return s;
-  }();
+  if (o.motions == MotionModel::hybrid && suggested_ == nullptr)
+    suggested_ = std::make_unique<SuggestedMotions>(ctx.graph(), o.angular_tolerance);
+  // Every locally free partitioning first (no SEPARABLE call yet: the NDBG's work), then the
+  // tests in order of the smaller side's size, then of the first side's parts: a lazy
+  // `--graph one` tries taking off single parts and small groups before splitting the product
+  // in halves, which reaches a complete tree with the fewest dead ends.
+  const int lowest = node.members().front();
+  std::vector<Partitioning> candidates;
   partition(
       ctx.graph(), node, o,
       [&](const PartSet& moving, const PartSet& still, const Twist&) {
         // As CONN-PARTITIONINGS gives them: the node's lowest part in the second set.
-        const bool moving_has_lowest = moving.contains(lowest_side.members().front());
-        const Partitioning p{moving_has_lowest ? still : moving, moving_has_lowest ? moving : still};
-        return test_candidate(p, ctx, separability, sink, r);
+        const bool moving_has_lowest = moving.contains(lowest);
+        candidates.push_back({moving_has_lowest ? still : moving, moving_has_lowest ? moving : still});
+        return !ctx.interrupt().triggered();
       },
-      &r.stats.partition);
+      &r.stats.partition, suggested_.get());
+  // The order of CONN-PARTITIONINGS (fig. 3.9), approximately: by the pivot, the lowest part of
+  // the first side; then by the first side's size; then by its parts.
+  std::vector<std::pair<int, int>> key(candidates.size());
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    key[i] = {candidates[i].first.members().front(), candidates[i].first.size()};
+  std::vector<std::size_t> order(candidates.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (key[a] != key[b]) return key[a] < key[b];
+    return candidates[a].first < candidates[b].first;
+  });
+  for (const std::size_t i : order)
+    if (!test_candidate(candidates[i], ctx, separability, sink, r)) break;
+  if (ctx.interrupt().triggered()) r.interrupted = true;
   return r;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <unordered_map>
 #include <unordered_set>
@@ -44,7 +45,7 @@ struct Local {
   std::vector<std::pair<int, int>> arcs;  // both orientations of every link inside
   std::vector<PartSet> neighbours;       // local connection graph
   std::vector<const PointPlaneConstraint*> constraints;
-  std::vector<const Contact*> axial;     // threaded and cylindrical contacts inside
+  std::vector<char> link_inside;         // per link of the graph
 };
 
 Local localise(const ConnectionGraph& g, const PartSet& node) {
@@ -54,16 +55,17 @@ Local localise(const ConnectionGraph& g, const PartSet& node) {
   for (std::size_t i = 0; i < l.part.size(); ++i) l.index[static_cast<std::size_t>(l.part[i])] = static_cast<int>(i);
   const int n = static_cast<int>(l.part.size());
   l.neighbours.assign(static_cast<std::size_t>(n), PartSet(n));
-  for (const Link& link : g.links) {
+  l.link_inside.assign(g.links.size(), 0);
+  for (std::size_t li = 0; li < g.links.size(); ++li) {
+    const Link& link = g.links[li];
     const int a = l.index[static_cast<std::size_t>(link.a)], b = l.index[static_cast<std::size_t>(link.b)];
     if (a < 0 || b < 0) continue;
+    l.link_inside[li] = 1;
     l.arcs.emplace_back(a, b);
     l.arcs.emplace_back(b, a);
     l.neighbours[static_cast<std::size_t>(a)].insert(b);
     l.neighbours[static_cast<std::size_t>(b)].insert(a);
     for (const PointPlaneConstraint& c : link.constraints) l.constraints.push_back(&c);
-    for (const Contact& c : link.contacts)
-      if (c.type == ContactType::threaded || c.type == ContactType::cylindrical) l.axial.push_back(&c);
   }
   return l;
 }
@@ -150,9 +152,51 @@ class Reader {
 
 }  // namespace
 
+SuggestedMotions::SuggestedMotions(const ConnectionGraph& g, double angular_tolerance) {
+  const double slack = std::sin(2.0 * angular_tolerance);
+  // The twists, coaxial duplicates merged (a rotation about a line does not depend on which
+  // point of it was given; equal within round-off relative to the twist's size).
+  const auto same = [](const Twist& x, const Twist& y) {
+    const double scale = 1.0 + std::max(x.v.norm(), y.v.norm());
+    return (x.omega - y.omega).norm() <= 1e-9 && (x.v - y.v).norm() <= 1e-9 * scale;
+  };
+  for (std::size_t li = 0; li < g.links.size(); ++li) {
+    for (const Contact& c : g.links[li].contacts) {
+      if (c.type != ContactType::threaded && c.type != ContactType::cylindrical) continue;
+      if (c.axis.norm() == 0.0) continue;
+      const Vec3 axis = c.axis.normalized();
+      Twist base = Twist::rotation(c.axis_point, axis);
+      if (c.type == ContactType::threaded)
+        base = Twist::screw(c.axis_point, axis, (c.hand == Hand::right ? 1.0 : -1.0) * c.pitch);
+      for (const Twist& t : {base, -base}) {
+        auto it = std::find_if(motions_.begin(), motions_.end(),
+                               [&](const Suggested& m) { return same(m.twist, t); });
+        if (it == motions_.end()) {
+          motions_.push_back({t, {}, {}});
+          it = motions_.end() - 1;
+        }
+        if (it->links.empty() || it->links.back() != static_cast<int>(li))
+          it->links.push_back(static_cast<int>(li));
+      }
+    }
+  }
+  // A twist violates a constraint when it drives the contact point into the still part faster
+  // than sin 2τ of the point's speed.
+  for (Suggested& m : motions_)
+    for (const Link& link : g.links) {
+      int ab = 0, ba = 0;  // violated constraints of a moving against b, and of b against a
+      for (const PointPlaneConstraint& pc : link.constraints) {
+        const Vec3 vel = m.twist.velocity_at(pc.point);
+        if (pc.normal.dot(vel) < -slack * vel.norm() * pc.normal.norm()) ++(pc.moving == link.a ? ab : ba);
+      }
+      if (ab > 0) m.violated.push_back({link.a, link.b, ab});
+      if (ba > 0) m.violated.push_back({link.b, link.a, ba});
+    }
+}
+
 bool partition(const ConnectionGraph& g, const PartSet& node, const PartitionOptions& options,
                const std::function<bool(const PartSet&, const PartSet&, const Twist&)>& found,
-               PartitionStats* stats) {
+               PartitionStats* stats, const SuggestedMotions* suggested) {
   if (node.universe() != g.part_count || node.empty())
     throw Error("partition: the node is empty or not a set of the graph's parts");
   if (options.motions == MotionModel::rigid)
@@ -198,33 +242,27 @@ bool partition(const ConnectionGraph& g, const PartSet& node, const PartitionOpt
       },
       /*vertices_only=*/true);
   st.arrangement += ndbg.stats();
-  // 2. Hybrid: the suggested motions of the threaded and cylindrical contacts.
+  // 2. Hybrid: the suggested motions of the threaded and cylindrical contacts inside the node.
   if (go && options.motions == MotionModel::hybrid) {
-    const double slack = std::sin(2.0 * options.angular_tolerance);
+    std::optional<SuggestedMotions> own;
+    if (suggested == nullptr) suggested = &own.emplace(g, options.angular_tolerance);
     BlockingGraph dbg(n, l.arcs);
-    std::vector<int> arc_of;
-    for (const PointPlaneConstraint* c : l.constraints)
-      arc_of.push_back(dbg.find(l.index[static_cast<std::size_t>(c->moving)], l.index[static_cast<std::size_t>(c->still)]));
-    for (const Contact* c : l.axial) {
-      const Vec3 axis = c->axis.normalized();
-      Twist base = Twist::rotation(c->axis_point, axis);
-      if (c->type == ContactType::threaded)
-        base = Twist::screw(c->axis_point, axis, (c->hand == Hand::right ? 1.0 : -1.0) * c->pitch);
-      for (const Twist& t : {base, -base}) {
-        ++st.suggested_motions;
-        std::vector<int> added;
-        for (std::size_t i = 0; i < l.constraints.size(); ++i) {
-          const PointPlaneConstraint& pc = *l.constraints[i];
-          const Vec3 vel = t.velocity_at(pc.point);
-          if (pc.normal.dot(vel) < -slack * vel.norm() * pc.normal.norm()) {
-            dbg.add(arc_of[i], 1);
-            added.push_back(arc_of[i]);
-          }
-        }
-        go = reader.read(dbg, t);
-        for (const int id : added) dbg.add(id, -1);
-        if (!go) break;
+    std::vector<int> added;
+    for (const SuggestedMotions::Suggested& m : suggested->motions()) {
+      if (std::none_of(m.links.begin(), m.links.end(),
+                       [&](int li) { return l.link_inside[static_cast<std::size_t>(li)] != 0; }))
+        continue;
+      ++st.suggested_motions;
+      added.clear();
+      for (const SuggestedMotions::Suggested::Arc& v : m.violated) {
+        const int a = l.index[static_cast<std::size_t>(v.moving)], b = l.index[static_cast<std::size_t>(v.still)];
+        if (a < 0 || b < 0) continue;
+        const int id = dbg.find(a, b);
+        dbg.add(id, v.count);
+        added.push_back(id);
       }
+      go = reader.read(dbg, m.twist);
+      for (const int id : added) dbg.add(id, -dbg.weight(id));
       if (!go) break;
     }
   }

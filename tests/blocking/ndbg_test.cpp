@@ -255,10 +255,13 @@ TEST(Ndbg, EveryCellIsVisitedWithItsDirectDbg) {
     ASSERT_EQ(static_cast<std::int64_t>(v.edges.size()), ndbg.stats().edges) << t;
     ASSERT_EQ(v.vertex_visits, ndbg.stats().vertices) << t;
     ASSERT_EQ(v.edge_visits, ndbg.stats().edges) << t;
-    if (ndbg.circles() > 1) ASSERT_EQ(v.face_visits, 2 * ndbg.stats().edges) << t;
+    if (ndbg.circles() > 1) {
+      ASSERT_EQ(v.face_visits, 2 * ndbg.stats().edges) << t;
+    }
     const bool one_axis = v.vertices.size() == 1 && ndbg.stats().vertices == 2;
-    if (!one_axis)
+    if (!one_axis) {
       ASSERT_EQ(static_cast<std::int64_t>(v.vertices.size()), ndbg.stats().vertices) << t;
+    }
     // Faces: random directions.
     for (int r = 0; r < kDirections; ++r) {
       const Vec3 d(u(rng), u(rng), u(rng));

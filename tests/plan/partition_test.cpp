@@ -287,51 +287,65 @@ TEST(Partition, EqualsTheCubicOracleOnEveryBundledExample) {
 }
 
 // The direct DBG at random directions (from the constraints, merged as documented) equals the
-// DBG of the NDBG's cell with the same exact signs, on every bundled example.
+// DBG of the NDBG's cell with the same exact signs. Returns the directions checked.
+int check_cells(const ConnectionGraph& graph, int directions, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int n = graph.part_count;
+  const Mask all = (Mask{1} << n) - 1;
+  const Circles cs = circles_of(graph, all, graph.angular_tolerance);
+  std::vector<std::pair<int, int>> arcs;
+  std::vector<DirectionalConstraint> dc;
+  for (const Link& link : graph.links) {
+    arcs.emplace_back(link.a, link.b);
+    arcs.emplace_back(link.b, link.a);
+    for (const PointPlaneConstraint& c : link.constraints) dc.push_back({c.moving, c.still, c.normal});
+  }
+  NdbgOptions o;
+  o.angular_tolerance = graph.angular_tolerance;
+  TranslationNdbg ndbg(n, arcs, dc, o);
+  EXPECT_EQ(ndbg.circles(), static_cast<int>(cs.normals.size()));
+  std::map<std::vector<int>, std::vector<Mask>> cells;  // signs → blocked-by masks
+  ndbg.traverse([&](const NdbgCell& cell, const BlockingGraph& g) {
+    std::vector<Mask> b(static_cast<std::size_t>(n), 0);
+    for (int i = 0; i < n; ++i)
+      for (int id : g.successors(i)) b[static_cast<std::size_t>(i)] |= Mask{1} << g.arc(id).second;
+    cells[std::vector<int>(cell.signs->begin(), cell.signs->end())] = b;
+    return true;
+  });
+  EXPECT_EQ(static_cast<std::int64_t>(std::count_if(cells.begin(), cells.end(), [](const auto& e) {
+              return std::count(e.first.begin(), e.first.end(), 0) == 0;
+            })),
+            ndbg.stats().faces);
+  int checked = 0;
+  for (int r = 0; r < directions; ++r) {
+    const Vec3 d(u(rng), u(rng), u(rng));
+    if (d.norm() < 1e-3) continue;
+    std::vector<int> signs;
+    for (const Vec3& c : cs.normals) signs.push_back(dot_exact(c, d));
+    const auto it = cells.find(signs);
+    if (it == cells.end()) {
+      ADD_FAILURE() << "a random direction is in no cell";
+      break;
+    }
+    EXPECT_EQ(it->second, blocked_by(cs, signs, n)) << d.transpose();
+    ++checked;
+  }
+  return checked;
+}
+
 TEST(Partition, NdbgCellsHoldTheDirectDbgOfBundledExamples) {
   std::mt19937 rng(41);
-  std::uniform_real_distribution<double> u(-1, 1);
   for (const std::string& file : bundled()) {
     SCOPED_TRACE(file);
-    const Loaded l = load(file);
-    const int n = l.graph.part_count;
-    const Mask all = (Mask{1} << n) - 1;
-    const Circles cs = circles_of(l.graph, all, l.graph.angular_tolerance);
-    std::vector<std::pair<int, int>> arcs;
-    std::vector<DirectionalConstraint> dc;
-    for (const Link& link : l.graph.links) {
-      arcs.emplace_back(link.a, link.b);
-      arcs.emplace_back(link.b, link.a);
-      for (const PointPlaneConstraint& c : link.constraints) dc.push_back({c.moving, c.still, c.normal});
-    }
-    NdbgOptions o;
-    o.angular_tolerance = l.graph.angular_tolerance;
-    TranslationNdbg ndbg(n, arcs, dc, o);
-    ASSERT_EQ(ndbg.circles(), static_cast<int>(cs.normals.size()));
-    std::map<std::vector<int>, std::vector<Mask>> cells;  // signs → blocked-by masks
-    ndbg.traverse([&](const NdbgCell& cell, const BlockingGraph& g) {
-      std::vector<Mask> b(static_cast<std::size_t>(n), 0);
-      for (int i = 0; i < n; ++i)
-        for (int id : g.successors(i)) b[static_cast<std::size_t>(i)] |= Mask{1} << g.arc(id).second;
-      cells[std::vector<int>(cell.signs->begin(), cell.signs->end())] = b;
-      return true;
-    });
-    EXPECT_EQ(static_cast<std::int64_t>(std::count_if(cells.begin(), cells.end(), [](const auto& e) {
-                return std::count(e.first.begin(), e.first.end(), 0) == 0;
-              })),
-              ndbg.stats().faces);
-    int checked = 0;
-    for (int r = 0; r < kDirections; ++r) {
-      const Vec3 d(u(rng), u(rng), u(rng));
-      if (d.norm() < 1e-3) continue;
-      std::vector<int> signs;
-      for (const Vec3& c : cs.normals) signs.push_back(dot_exact(c, d));
-      const auto it = cells.find(signs);
-      ASSERT_NE(it, cells.end()) << "a random direction is in no cell";
-      EXPECT_EQ(it->second, blocked_by(cs, signs, n)) << d.transpose();
-      ++checked;
-    }
-    EXPECT_GT(checked, kDirections / 2);
+    EXPECT_GT(check_cells(load(file).graph, kDirections, rng), kDirections * 9 / 10);
+  }
+}
+
+TEST(Partition, NdbgCellsHoldTheDirectDbgOfRandomBoxAssemblies) {
+  std::mt19937 rng(43);
+  for (int c = 0; c < kGraphCases; ++c) {
+    SCOPED_TRACE(c);
+    EXPECT_GT(check_cells(voxel_case(20000 + c).graph, kDirections, rng), kDirections * 9 / 10);
   }
 }
 
@@ -407,6 +421,10 @@ class PartitionMethod : public testing::TestWithParam<std::string> {};
 
 TEST_P(PartitionMethod, BuildsGenerateAndTestsGraph) {
   const std::string& file = GetParam();
+  // Generate-and-test's root examines 12 639 and 177 972 candidates on these (the cut-set bad
+  // case PARTITION is for): seconds in Release, minutes in a sanitizer build.
+  if (kReduced && (file == "friction-tester.grasp.json" || file == "transmission-21.grasp.json"))
+    GTEST_SKIP() << "Release only: generate-and-test's root is too slow unoptimised";
   const Loaded l = load(file);
   EXPECT_EQ(root_partitions(l, Method::partition), root_partitions(l, Method::generate_test));
   if (full_graph_examples().count(file) != 0) {

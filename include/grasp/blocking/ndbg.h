@@ -57,7 +57,8 @@ struct NdbgStats {
   int circles = 0;        // distinct great circles after merging
   std::int64_t vertices = 0, edges = 0, faces = 0;  // of the exact arrangement
   std::int64_t cells_visited = 0;  // by traverse(), counting a face once per bounding edge
-  std::int64_t crossings = 0;      // arc-weight changes made by the crossing rules
+  std::int64_t crossings = 0;      // arc-weight updates made by the crossing rules (one per arc
+                                   // and circle changing sign, whatever the constraint count)
   NdbgStats& operator+=(const NdbgStats& o);
 };
 
@@ -116,7 +117,10 @@ class TranslationNdbg {
   NdbgOptions options_;
   std::vector<Vec3> normals_;                  // per circle (cleaned, unit length)
   std::vector<int> circle_of_, sign_of_, arc_of_;  // per constraint
-  std::vector<std::vector<int>> on_circle_;    // per circle, its constraints
+  struct ArcCount {  // a circle's constraints on one arc, by their sign against the circle
+    int arc, plus, minus;
+  };
+  std::vector<std::vector<ArcCount>> on_circle_;  // per circle, one entry per arc it weighs on
   std::vector<signed char> signs_;             // the traversal's current cell
   NdbgStats stats_;
 };

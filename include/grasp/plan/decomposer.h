@@ -144,6 +144,9 @@ class PartitionDecomposer final : public Decomposer {
   [[nodiscard]] DecomposerSpecs specs() const override { return {true}; }
   DecomposeOutcome decompose(const PartSet& node, SeparabilityTest& separability,
                              PartitionSink& sink) override;
+
+ private:
+  std::unique_ptr<SuggestedMotions> suggested_;  // the run's, made on the first hybrid node
 };
 
 // The method's decomposer for `context`. The name form throws grasp::Error naming the known

@@ -27,6 +27,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <utility>
+#include <vector>
 
 #include "grasp/blocking/ndbg.h"
 #include "grasp/contact/connection_graph.h"
@@ -56,13 +58,37 @@ struct PartitionStats {
   PartitionStats& operator+=(const PartitionStats& o);
 };
 
+// The hybrid model's suggested motions (§4.7) of a whole connection graph — each threaded
+// contact's screw and each cylindrical contact's rotation about its axis, both ways, equal
+// twists of coaxial contacts once — with the constraints each violates. A constraint's
+// violation does not depend on the node, so a planning run computes this once (O(t·k) for t
+// distinct twists) and every node's DBG of a suggested motion is a filter of its list.
+class SuggestedMotions {
+ public:
+  SuggestedMotions(const ConnectionGraph& g, double angular_tolerance);
+  struct Suggested {
+    Twist twist;
+    std::vector<int> links;                    // the links whose contacts suggest it
+    // The part pairs (moving, still) with a violated constraint, each once, with the count.
+    struct Arc {
+      int moving, still, count;
+    };
+    std::vector<Arc> violated;
+  };
+  [[nodiscard]] const std::vector<Suggested>& motions() const { return motions_; }
+
+ private:
+  std::vector<Suggested> motions_;
+};
+
 // Calls `found(moving, still, motion)` for each locally free partitioning of `node` once, until
 // it returns false; returns false then. `moving` is locally free along `motion` (a translation
-// or a suggested twist, moving against still). Throws grasp::Error for an empty node, a node of
-// another universe, or the rigid motion model.
+// or a suggested twist, moving against still). `suggested`: the graph's suggested motions, made
+// here when null (hybrid only). Throws grasp::Error for an empty node, a node of another
+// universe, or the rigid motion model.
 bool partition(const ConnectionGraph& g, const PartSet& node, const PartitionOptions& options,
                const std::function<bool(const PartSet& moving, const PartSet& still,
                                         const Twist& motion)>& found,
-               PartitionStats* stats = nullptr);
+               PartitionStats* stats = nullptr, const SuggestedMotions* suggested = nullptr);
 
 }  // namespace grasp
