@@ -143,6 +143,13 @@ void product_root(benchmark::State& state, const char* file) {
   state.counters["ndbg_ms"] = 1e3 * (p.arrangement_seconds + p.analysis_seconds);
 }
 
+// The first AND-tree (`--graph one`) of a bundled product by either method (Table 4.1's "Tree").
+void product_tree(benchmark::State& state, const char* file) {
+  const grasp::Assembly a =
+      grasp::load_assembly(std::string(GRASP_DATA_DIR "/assemblies/") + file).assembly;
+  run(state, a, grasp::GraphMode::one, nullptr, method_of(state.range(0)));
+}
+
 void crate_full(benchmark::State& state) {
   const grasp::Assembly a =
       grasp::load_assembly(GRASP_DATA_DIR "/assemblies/crate.grasp.json").assembly;
@@ -197,6 +204,12 @@ BENCHMARK_CAPTURE(product_root, transmission_21, "transmission-21.grasp.json")
     ->ArgName("partition")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
     ->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK_CAPTURE(product_root, model_engine_42, "model-engine-42.grasp.json")
+    ->ArgName("partition")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(product_tree, friction_tester, "friction-tester.grasp.json")
+    ->ArgName("partition")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(product_tree, model_engine_42, "model-engine-42.grasp.json")
     ->ArgName("partition")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
     ->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(crate_full)

@@ -129,6 +129,29 @@ int dot_sign(const Vec3& a, const Vec3& b) {
   return expansion_sign(e, n);
 }
 
+int assign_circle(std::vector<Vec3>& normals, const Vec3& n, double cos_tolerance,
+                  double relative_zero, int& sign) {
+  // Round-off entries cleared, then normalised (as local freedom cleans its rows).
+  Vec3 r = n;
+  const double scale = r.cwiseAbs().maxCoeff();
+  for (int j = 0; j < 3; ++j)
+    if (std::abs(r[j]) <= relative_zero * scale) r[j] = 0.0;
+  const double len = r.norm();
+  sign = 0;
+  if (len == 0.0 || !std::isfinite(len)) return -1;  // constrains nothing
+  const Vec3 u = r / len;
+  for (std::size_t k = 0; k < normals.size(); ++k) {
+    const double d = normals[k].dot(u);
+    if (std::abs(d) >= cos_tolerance) {
+      sign = d > 0.0 ? 1 : -1;
+      return static_cast<int>(k);
+    }
+  }
+  sign = 1;
+  normals.push_back(u);
+  return static_cast<int>(normals.size()) - 1;
+}
+
 TranslationNdbg::TranslationNdbg(int parts, std::vector<std::pair<int, int>> arcs,
                                  std::vector<DirectionalConstraint> constraints,
                                  const NdbgOptions& options)
@@ -136,47 +159,43 @@ TranslationNdbg::TranslationNdbg(int parts, std::vector<std::pair<int, int>> arc
       options_(options) {
   const BlockingGraph probe(parts_, arcs_);  // validates the arcs
   const double cos_tol = std::cos(options_.angular_tolerance);
-  stats_.constraints = static_cast<int>(constraints_.size());
+  std::vector<Vec3> normals;
   for (const DirectionalConstraint& c : constraints_) {
     const int arc = probe.find(c.moving, c.still);
     if (arc < 0)
       throw Error("non-directional blocking graph: a constraint from part " +
                   std::to_string(c.moving) + " to part " + std::to_string(c.still) +
                   " is not on one of the graph's arcs");
-    arc_of_.push_back(arc);
-    // Round-off entries cleared, then normalised (as local freedom cleans its rows).
-    Vec3 r = c.normal;
-    const double scale = r.cwiseAbs().maxCoeff();
-    for (int j = 0; j < 3; ++j)
-      if (std::abs(r[j]) <= options_.relative_zero * scale) r[j] = 0.0;
-    const double len = r.norm();
-    if (len == 0.0 || !std::isfinite(len)) {  // constrains nothing
-      circle_of_.push_back(-1);
-      sign_of_.push_back(0);
-      continue;
-    }
-    const Vec3 u = r / len;
-    int circle = -1, sign = 1;
-    for (std::size_t k = 0; k < normals_.size() && circle < 0; ++k) {
-      const double d = normals_[k].dot(u);
-      if (std::abs(d) >= cos_tol) {
-        circle = static_cast<int>(k);
-        sign = d > 0.0 ? 1 : -1;
-      }
-    }
-    if (circle < 0) {
-      circle = static_cast<int>(normals_.size());
-      normals_.push_back(u);
-      on_circle_.emplace_back();
-    }
+    int sign = 0;
+    const int circle = assign_circle(normals, c.normal, cos_tol, options_.relative_zero, sign);
     circle_of_.push_back(circle);
     sign_of_.push_back(sign);
-    std::vector<ArcCount>& counts = on_circle_[static_cast<std::size_t>(circle)];
-    auto it = std::find_if(counts.begin(), counts.end(), [arc](const ArcCount& a) { return a.arc == arc; });
-    if (it == counts.end()) it = counts.insert(counts.end(), {arc, 0, 0});
+    if (circle < 0) continue;
+    if (circle == static_cast<int>(circles_.size())) circles_.push_back({normals.back(), {}});
+    std::vector<NdbgCircle::Weight>& w = circles_[static_cast<std::size_t>(circle)].weights;
+    auto it = std::find_if(w.begin(), w.end(), [arc](const NdbgCircle::Weight& x) { return x.arc == arc; });
+    if (it == w.end()) it = w.insert(w.end(), {arc, 0, 0});
     ++(sign > 0 ? it->plus : it->minus);
   }
-  signs_.assign(normals_.size(), 0);
+  stats_.constraints = static_cast<int>(constraints_.size());
+  finish();
+}
+
+TranslationNdbg::TranslationNdbg(int parts, std::vector<std::pair<int, int>> arcs,
+                                 std::vector<NdbgCircle> circles, const NdbgOptions& options)
+    : parts_(parts), arcs_(std::move(arcs)), options_(options), circles_(std::move(circles)) {
+  const BlockingGraph probe(parts_, arcs_);  // validates the arcs
+  for (const NdbgCircle& c : circles_)
+    for (const NdbgCircle::Weight& w : c.weights) {
+      if (w.arc < 0 || w.arc >= probe.arc_ids())
+        throw Error("non-directional blocking graph: a circle weighs on an arc that does not exist");
+      stats_.constraints += w.plus + w.minus;
+    }
+  finish();
+}
+
+void TranslationNdbg::finish() {
+  signs_.assign(circles_.size(), 0);
   const int k = circles();
   stats_.circles = k;
   if (k == 0) {
@@ -200,7 +219,7 @@ TranslationNdbg::TranslationNdbg(int parts, std::vector<std::pair<int, int>> arc
 }
 
 std::vector<std::vector<TranslationNdbg::Entry>> TranslationNdbg::vertex_groups(int k) const {
-  const Vec3& nk = normals_[k];
+  const Vec3& nk = circle_normal(k);
   // Reference vectors a, b spanning the circle's plane (projected), b turned +90° about n_k.
   int small = 0;
   for (int i = 1; i < 3; ++i)
@@ -216,9 +235,9 @@ std::vector<std::vector<TranslationNdbg::Entry>> TranslationNdbg::vertex_groups(
   }
   // The point s·(n_k × n_m): its coordinates along b and a are s·det[n_k, n_m, b], s·det[…, a].
   const auto half_of = [&](const Entry& e) {
-    const int y = e.sign * orientation(nk, normals_[e.other], b);
+    const int y = e.sign * orientation(nk, circle_normal(e.other), b);
     if (y != 0) return y > 0 ? 0 : 1;
-    return e.sign * orientation(nk, normals_[e.other], a) > 0 ? 0 : 1;
+    return e.sign * orientation(nk, circle_normal(e.other), a) > 0 ? 0 : 1;
   };
   std::vector<std::pair<int, Entry>> keyed;
   keyed.reserve(entries.size());
@@ -229,7 +248,7 @@ std::vector<std::vector<TranslationNdbg::Entry>> TranslationNdbg::vertex_groups(
     if (x.first != y.first) return x.first < y.first;
     if (x.second.other == y.second.other) return false;  // same circle, same half: same point
     return x.second.sign * y.second.sign *
-               orientation(nk, normals_[x.second.other], normals_[y.second.other]) >
+               orientation(nk, circle_normal(x.second.other), circle_normal(y.second.other)) >
            0;
   };
   std::sort(keyed.begin(), keyed.end(), before);
@@ -246,10 +265,10 @@ void TranslationNdbg::set_sign(int circle, int sign, BlockingGraph& g) {
   if (old == sign) return;
   // Where n·d > 0 the constraints whose normal is the circle's opposite are violated, where
   // n·d < 0 those along it.
-  const auto violated = [](const ArcCount& a, int side) {
+  const auto violated = [](const NdbgCircle::Weight& a, int side) {
     return side > 0 ? a.minus : side < 0 ? a.plus : 0;
   };
-  for (const ArcCount& a : on_circle_[static_cast<std::size_t>(circle)]) {
+  for (const NdbgCircle::Weight& a : circles_[static_cast<std::size_t>(circle)].weights) {
     const int delta = violated(a, sign) - violated(a, old);
     if (delta == 0) continue;
     g.add(a.arc, delta);
@@ -277,7 +296,7 @@ bool TranslationNdbg::traverse(
   const auto faces = [&](int c, const Vec3& d) {
     for (int side : {1, -1}) {
       set_sign(c, side, g);
-      const Vec3 f = (d + side * 1e-3 * normals_[c]).normalized();
+      const Vec3 f = (d + side * 1e-3 * circle_normal(c)).normalized();
       if (!emit(NdbgCellKind::face, f, c)) return false;
     }
     set_sign(c, 0, g);
@@ -286,24 +305,24 @@ bool TranslationNdbg::traverse(
   if (k == 1) {
     if (vertices_only) {
       // No vertex: the closed edge is the critical set of directions (thesis §4.2.3).
-      return emit(NdbgCellKind::edge, normals_[0].cross(Vec3::Unit(0)).norm() > 0.5
-                                          ? normals_[0].cross(Vec3::Unit(0)).normalized()
-                                          : normals_[0].cross(Vec3::Unit(1)).normalized(),
+      return emit(NdbgCellKind::edge, circle_normal(0).cross(Vec3::Unit(0)).norm() > 0.5
+                                          ? circle_normal(0).cross(Vec3::Unit(0)).normalized()
+                                          : circle_normal(0).cross(Vec3::Unit(1)).normalized(),
                   0);
     }
-    Vec3 d = normals_[0].cross(Vec3::Unit(0));
-    if (d.norm() < 0.5) d = normals_[0].cross(Vec3::Unit(1));
+    Vec3 d = circle_normal(0).cross(Vec3::Unit(0));
+    if (d.norm() < 0.5) d = circle_normal(0).cross(Vec3::Unit(1));
     d.normalize();
     if (!emit(NdbgCellKind::edge, d, 0)) return false;
     return faces(0, d);
   }
   const bool snapping = options_.snap_angle > 0.0;
   for (int c = 0; c < k; ++c) {
-    const Vec3 nk = normals_[c];
+    const Vec3 nk = circle_normal(c);
     const std::vector<std::vector<Entry>>& groups = groups_[static_cast<std::size_t>(c)];
     std::vector<Vec3> at;  // rounded unit direction of each group
     for (const std::vector<Entry>& grp : groups)
-      at.push_back((grp.front().sign * nk.cross(normals_[grp.front().other])).normalized());
+      at.push_back((grp.front().sign * nk.cross(circle_normal(grp.front().other))).normalized());
     // Snapped: consecutive vertices within the snap angle form one cluster, starting after the
     // widest gap so that no cluster wraps around.
     std::vector<std::vector<int>> clusters;  // group indices
@@ -331,7 +350,7 @@ bool TranslationNdbg::traverse(
     // The first cluster's DBG directly: the sign of every circle at its first vertex.
     const Entry& e0 = groups[static_cast<std::size_t>(clusters.front().front())].front();
     for (int m = 0; m < k; ++m) {
-      const int s = m == c ? 0 : e0.sign * orientation(normals_[m], nk, normals_[e0.other]);
+      const int s = m == c ? 0 : e0.sign * orientation(circle_normal(m), nk, circle_normal(e0.other));
       set_sign(m, s, g);
     }
     for (int gi : clusters.front())

@@ -87,6 +87,9 @@ DecomposeOutcome PartitionDecomposer::decompose(const PartSet& node,
   DecomposeOutcome r;
   if (o.motions == MotionModel::hybrid && suggested_ == nullptr)
     suggested_ = std::make_unique<SuggestedMotions>(ctx.graph(), o.angular_tolerance);
+  if (circles_ == nullptr)
+    circles_ = std::make_unique<ConstraintCircles>(ctx.graph(), PartSet::all(ctx.part_count()),
+                                                   o.angular_tolerance, o.relative_zero);
   // Every locally free partitioning first (no SEPARABLE call yet: the NDBG's work), then the
   // tests in order of the smaller side's size, then of the first side's parts: a lazy
   // `--graph one` tries taking off single parts and small groups before splitting the product
@@ -101,7 +104,7 @@ DecomposeOutcome PartitionDecomposer::decompose(const PartSet& node,
         candidates.push_back({moving_has_lowest ? still : moving, moving_has_lowest ? moving : still});
         return !ctx.interrupt().triggered();
       },
-      &r.stats.partition, suggested_.get());
+      &r.stats.partition, suggested_.get(), circles_.get());
   // The order of CONN-PARTITIONINGS (fig. 3.9), approximately: by the pivot, the lowest part of
   // the first side; then by the first side's size; then by its parts.
   std::vector<std::pair<int, int>> key(candidates.size());

@@ -44,8 +44,8 @@ struct Local {
   std::vector<int> index;                // global → local (−1 outside)
   std::vector<std::pair<int, int>> arcs;  // both orientations of every link inside
   std::vector<PartSet> neighbours;       // local connection graph
-  std::vector<const PointPlaneConstraint*> constraints;
   std::vector<char> link_inside;         // per link of the graph
+  std::vector<int> link_arc;             // per link inside: the id of its arc a → b (b → a: +1)
 };
 
 Local localise(const ConnectionGraph& g, const PartSet& node) {
@@ -56,16 +56,17 @@ Local localise(const ConnectionGraph& g, const PartSet& node) {
   const int n = static_cast<int>(l.part.size());
   l.neighbours.assign(static_cast<std::size_t>(n), PartSet(n));
   l.link_inside.assign(g.links.size(), 0);
+  l.link_arc.assign(g.links.size(), -1);
   for (std::size_t li = 0; li < g.links.size(); ++li) {
     const Link& link = g.links[li];
     const int a = l.index[static_cast<std::size_t>(link.a)], b = l.index[static_cast<std::size_t>(link.b)];
     if (a < 0 || b < 0) continue;
     l.link_inside[li] = 1;
+    l.link_arc[li] = static_cast<int>(l.arcs.size());
     l.arcs.emplace_back(a, b);
     l.arcs.emplace_back(b, a);
     l.neighbours[static_cast<std::size_t>(a)].insert(b);
     l.neighbours[static_cast<std::size_t>(b)].insert(a);
-    for (const PointPlaneConstraint& c : link.constraints) l.constraints.push_back(&c);
   }
   return l;
 }
@@ -105,23 +106,23 @@ class Reader {
   bool read(const BlockingGraph& dbg, const Twist& motion) {
     ++stats_.dbgs;
     std::uint64_t h = 0;
+    int present = 0;
     for (int i = 0; i < dbg.parts(); ++i)
-      for (const int id : dbg.successors(i)) h ^= mix(static_cast<std::uint64_t>(id) + 1);
-    std::vector<int> arcs;
-    const auto present = [&] {
-      if (!arcs.empty() || dbg.present_arcs() == 0) return;
-      for (int i = 0; i < dbg.parts(); ++i)
-        for (const int id : dbg.successors(i)) arcs.push_back(id);
-      std::sort(arcs.begin(), arcs.end());
-    };
+      for (const int id : dbg.successors(i)) {
+        h ^= mix(static_cast<std::uint64_t>(id) + 1);
+        ++present;
+      }
     auto& bucket = seen_dbgs_[h];
-    if (!bucket.empty()) {
-      present();
-      for (const std::vector<int>& b : bucket)
-        if (b == arcs) return true;
-    }
-    present();
-    bucket.push_back(arcs);
+    // A repeat has the same number of present arcs, each of them present here.
+    for (const std::vector<int>& b : bucket)
+      if (static_cast<int>(b.size()) == present &&
+          std::all_of(b.begin(), b.end(), [&](int id) { return dbg.present(id); }))
+        return true;
+    std::vector<int> arcs;
+    arcs.reserve(static_cast<std::size_t>(present));
+    for (int i = 0; i < dbg.parts(); ++i)
+      for (const int id : dbg.successors(i)) arcs.push_back(id);
+    bucket.push_back(std::move(arcs));
     ++stats_.distinct_dbgs;
     const ReducedGraph r = reduce(dbg);
     const auto report = [&](const PartSet& local_free) {
@@ -194,9 +195,32 @@ SuggestedMotions::SuggestedMotions(const ConnectionGraph& g, double angular_tole
     }
 }
 
+ConstraintCircles::ConstraintCircles(const ConnectionGraph& g, const PartSet& within,
+                                     double angular_tolerance, double relative_zero)
+    : links_(g.links.size()) {
+  const double cos_tol = std::cos(angular_tolerance);
+  for (std::size_t li = 0; li < g.links.size(); ++li) {
+    const Link& link = g.links[li];
+    if (!within.contains(link.a) || !within.contains(link.b)) continue;
+    std::vector<LinkWeight>& out = links_[li];
+    for (const PointPlaneConstraint& c : link.constraints) {
+      int sign = 0;
+      const int circle = assign_circle(normals_, c.normal, cos_tol, relative_zero, sign);
+      if (circle < 0) continue;
+      const bool a_moves = c.moving == link.a;
+      auto it = std::find_if(out.begin(), out.end(), [&](const LinkWeight& w) {
+        return w.circle == circle && w.a_moves == a_moves;
+      });
+      if (it == out.end()) it = out.insert(out.end(), {circle, a_moves, 0, 0});
+      ++(sign > 0 ? it->plus : it->minus);
+    }
+  }
+}
+
 bool partition(const ConnectionGraph& g, const PartSet& node, const PartitionOptions& options,
                const std::function<bool(const PartSet&, const PartSet&, const Twist&)>& found,
-               PartitionStats* stats, const SuggestedMotions* suggested) {
+               PartitionStats* stats, const SuggestedMotions* suggested,
+               const ConstraintCircles* circles) {
   if (node.universe() != g.part_count || node.empty())
     throw Error("partition: the node is empty or not a set of the graph's parts");
   if (options.motions == MotionModel::rigid)
@@ -225,15 +249,29 @@ bool partition(const ConnectionGraph& g, const PartSet& node, const PartitionOpt
   Reader reader(l, node, options.connected, st, found);
   // 1. Translations: the vertices of the arrangement.
   auto t0 = Clock::now();
-  std::vector<DirectionalConstraint> dc;
-  dc.reserve(l.constraints.size());
-  for (const PointPlaneConstraint* c : l.constraints)
-    dc.push_back({l.index[static_cast<std::size_t>(c->moving)], l.index[static_cast<std::size_t>(c->still)], c->normal});
+  std::optional<ConstraintCircles> own_circles;
+  if (circles == nullptr)
+    circles = &own_circles.emplace(g, node, options.angular_tolerance, options.relative_zero);
+  // The node's circles, numbered in order of first use, and their weights on its arcs.
+  std::vector<NdbgCircle> used;
+  std::vector<int> local_circle(circles->normals().size(), -1);
+  for (std::size_t li = 0; li < g.links.size(); ++li) {
+    if (!l.link_inside[li]) continue;
+    for (const ConstraintCircles::LinkWeight& w : circles->of_link(static_cast<int>(li))) {
+      int& c = local_circle[static_cast<std::size_t>(w.circle)];
+      if (c < 0) {
+        c = static_cast<int>(used.size());
+        used.push_back({circles->normals()[static_cast<std::size_t>(w.circle)], {}});
+      }
+      used[static_cast<std::size_t>(c)].weights.push_back(
+          {l.link_arc[li] + (w.a_moves ? 0 : 1), w.plus, w.minus});
+    }
+  }
   NdbgOptions no;
   no.angular_tolerance = options.angular_tolerance;
   no.relative_zero = options.relative_zero;
   no.snap_angle = options.snap ? 2.0 * options.angular_tolerance : 0.0;
-  TranslationNdbg ndbg(n, l.arcs, std::move(dc), no);
+  TranslationNdbg ndbg(n, l.arcs, std::move(used), no);
   st.arrangement_seconds += seconds_since(t0);
   t0 = Clock::now();
   bool go = ndbg.traverse(

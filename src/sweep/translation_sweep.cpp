@@ -125,15 +125,24 @@ bool translation_blocks(const TriangleMesh& moving, const TriangleMesh& still, c
   if (moving.empty() || still.empty()) return false;
   const Vec3 u = any_perpendicular(d);
   const Vec3 w = d.cross(u);
+  // Every slab a moving triangle asks for lies within the moving mesh's projected box, above its
+  // lowest point + τ: a still triangle whose box misses that region is never returned, so it
+  // stays out of the tree (a small part against a large one builds a small tree). The same
+  // products as in project(), so the comparison is exact.
+  Box3 reach;
+  for (const Vec3& c : moving.vertices) reach.extend(Vec3(u.dot(c), w.dot(c), d.dot(c)));
+  const double lowest = reach.lo.z() + tolerance;
   std::vector<Projected> still_tris;
   std::vector<Box3> boxes;
-  std::vector<int> index;
   for (int t = 0; t < static_cast<int>(still.triangles.size()); ++t) {
     Projected b = project(still, t, u, w, d, tolerance);
-    if (!b.proper) continue;
+    if (!b.proper || b.hmax < lowest) continue;
     Box3 box;
     for (const Vec2& p : b.p) box.extend(Vec3(p.x(), p.y(), b.hmin));
     box.extend(Vec3(b.p[0].x(), b.p[0].y(), b.hmax));
+    if (box.hi.x() < reach.lo.x() || box.lo.x() > reach.hi.x() || box.hi.y() < reach.lo.y() ||
+        box.lo.y() > reach.hi.y())
+      continue;
     boxes.push_back(box);
     still_tris.push_back(b);
   }

@@ -83,15 +83,13 @@ bool twist_blocks(const TriangleMesh& moving, const TriangleMesh& still, const V
   const Vec3 u = any_perpendicular(a);
   const Vec3 w = a.cross(u);
   const bool rotation = pitch == 0.0;
-  std::vector<RadialBox> still_boxes;
-  std::vector<Box3> boxes;
-  for (int t = 0; t < static_cast<int>(still.triangles.size()); ++t) {
-    const RadialBox b = radial_box(still, t, point, a, u, w);
-    still_boxes.push_back(b);
-    boxes.push_back(Box3{Vec3(b.rmin, b.tmin, 0.0), Vec3(b.rmax, b.tmax, 0.0)});
-  }
-  const Bvh tree(boxes);
+  // The moving triangles' queries first; their union's box is all the tree is ever asked about,
+  // so a still triangle whose box misses it stays out of the tree (a bolt against an engine
+  // block builds a tree of the block's triangles around the bolt only).
   const double far = std::numeric_limits<double>::max();
+  std::vector<RadialBox> moving_boxes;
+  std::vector<Box3> queries;
+  Box3 reach;
   for (int t = 0; t < static_cast<int>(moving.triangles.size()); ++t) {
     const RadialBox m = radial_box(moving, t, point, a, u, w);
     if (m.rmax - m.rmin <= tolerance) {
@@ -101,8 +99,26 @@ bool twist_blocks(const TriangleMesh& moving, const TriangleMesh& still, const V
     const Box3 query{Vec3(m.rmin + tolerance, m.tmin + tolerance, 0.0),
                      Vec3(m.rmax - tolerance, rotation ? m.tmax - tolerance : far, 0.0)};
     if (query.empty()) continue;
+    moving_boxes.push_back(m);
+    queries.push_back(query);
+    reach.extend(query);
+  }
+  if (queries.empty()) return false;
+  std::vector<RadialBox> still_boxes;
+  std::vector<Box3> boxes;
+  for (int t = 0; t < static_cast<int>(still.triangles.size()); ++t) {
+    const RadialBox b = radial_box(still, t, point, a, u, w);
+    const Box3 box{Vec3(b.rmin, b.tmin, 0.0), Vec3(b.rmax, b.tmax, 0.0)};
+    if (!box.overlaps(reach)) continue;
+    still_boxes.push_back(b);
+    boxes.push_back(box);
+  }
+  if (boxes.empty()) return false;
+  const Bvh tree(boxes);
+  for (std::size_t q = 0; q < queries.size(); ++q) {
+    const RadialBox& m = moving_boxes[q];
     bool hit = false;
-    tree.query(query, [&](int i) {
+    tree.query(queries[q], [&](int i) {
       const RadialBox& b = still_boxes[i];
       const bool radial = std::min(m.rmax, b.rmax) - std::max(m.rmin, b.rmin) > tolerance;
       const bool axial = rotation ? std::min(m.tmax, b.tmax) - std::max(m.tmin, b.tmin) > tolerance

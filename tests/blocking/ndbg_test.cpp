@@ -212,7 +212,7 @@ TEST(Ndbg, ThreeCoordinateCirclesMakeAnOctahedron) {
 }
 
 TEST(Ndbg, NoCircleAndOneCircle) {
-  TranslationNdbg none(2, {{0, 1}, {1, 0}}, {});
+  TranslationNdbg none(2, {{0, 1}, {1, 0}}, std::vector<DirectionalConstraint>{});
   int cells = 0;
   none.traverse([&](const NdbgCell& c, const BlockingGraph& g) {
     ++cells;

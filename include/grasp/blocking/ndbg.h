@@ -64,6 +64,24 @@ struct NdbgStats {
 
 enum class NdbgCellKind { vertex, edge, face };
 
+// One great circle of the arrangement and what it weighs on each arc: of the constraints on
+// that arc whose (merged) normal is the circle's, `plus` (violated where normal·d < 0), and
+// `minus` the opposite ones (violated where normal·d > 0).
+struct NdbgCircle {
+  Vec3 normal = Vec3::UnitZ();  // unit
+  struct Weight {
+    int arc = -1, plus = 0, minus = 0;
+  };
+  std::vector<Weight> weights;  // one per arc
+};
+
+// The merging rule (docs/design.md): `n` cleaned (entries below relative_zero of the largest set
+// to zero) and normalised goes on the first of `normals` within the angle whose cosine is
+// `cos_tolerance` of it or of its opposite (`sign` ±1), else is appended. Returns the circle's
+// index, or −1 for a zero or non-finite normal.
+int assign_circle(std::vector<Vec3>& normals, const Vec3& n, double cos_tolerance,
+                  double relative_zero, int& sign);
+
 struct NdbgCell {
   NdbgCellKind kind = NdbgCellKind::face;
   // A unit direction in the cell (rounded: in a cell narrower than round-off it may lie just
@@ -81,10 +99,15 @@ class TranslationNdbg {
   // (moving, still) must be one of them. Throws grasp::Error otherwise.
   TranslationNdbg(int parts, std::vector<std::pair<int, int>> arcs,
                   std::vector<DirectionalConstraint> constraints, const NdbgOptions& options = {});
+  // From circles merged already (distinct, unit normals; weights on arc ids of `arcs`), e.g. by
+  // a caller that merges a whole assembly's normals once for many nodes. The constraint
+  // accessors below are then empty. Throws grasp::Error for an arc id out of range.
+  TranslationNdbg(int parts, std::vector<std::pair<int, int>> arcs,
+                  std::vector<NdbgCircle> circles, const NdbgOptions& options = {});
 
   [[nodiscard]] int parts() const { return parts_; }
-  [[nodiscard]] int circles() const { return static_cast<int>(normals_.size()); }
-  [[nodiscard]] const Vec3& circle_normal(int c) const { return normals_[c]; }
+  [[nodiscard]] int circles() const { return static_cast<int>(circles_.size()); }
+  [[nodiscard]] const Vec3& circle_normal(int c) const { return circles_[c].normal; }
   // The circle of constraint i, and whether its normal is the circle's (+1) or opposite (−1).
   [[nodiscard]] int circle_of(int i) const { return circle_of_[i]; }
   [[nodiscard]] int sign_of(int i) const { return sign_of_[i]; }
@@ -107,6 +130,7 @@ class TranslationNdbg {
     int other;
     int sign;
   };
+  void finish();  // the vertices of every circle, sorted, and the counts
   void set_sign(int circle, int sign, BlockingGraph& g);
   [[nodiscard]] std::vector<std::vector<Entry>> vertex_groups(int k) const;
   std::vector<std::vector<std::vector<Entry>>> groups_;  // per circle, its vertices in order
@@ -115,12 +139,8 @@ class TranslationNdbg {
   std::vector<std::pair<int, int>> arcs_;
   std::vector<DirectionalConstraint> constraints_;
   NdbgOptions options_;
-  std::vector<Vec3> normals_;                  // per circle (cleaned, unit length)
-  std::vector<int> circle_of_, sign_of_, arc_of_;  // per constraint
-  struct ArcCount {  // a circle's constraints on one arc, by their sign against the circle
-    int arc, plus, minus;
-  };
-  std::vector<std::vector<ArcCount>> on_circle_;  // per circle, one entry per arc it weighs on
+  std::vector<NdbgCircle> circles_;
+  std::vector<int> circle_of_, sign_of_;  // per constraint (the first constructor's)
   std::vector<signed char> signs_;             // the traversal's current cell
   NdbgStats stats_;
 };

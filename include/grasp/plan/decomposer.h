@@ -147,6 +147,7 @@ class PartitionDecomposer final : public Decomposer {
 
  private:
   std::unique_ptr<SuggestedMotions> suggested_;  // the run's, made on the first hybrid node
+  std::unique_ptr<ConstraintCircles> circles_;   // the whole graph's, made on the first node
 };
 
 // The method's decomposer for `context`. The name form throws grasp::Error naming the known

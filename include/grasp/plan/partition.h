@@ -81,14 +81,39 @@ class SuggestedMotions {
   std::vector<Suggested> motions_;
 };
 
+// The constraint circles of the links inside a part set, merged once (assign_circle, in link
+// and constraint order), with each link's weight on each circle in both orientations: a
+// planning run merges the whole assembly's normals once and every node's NDBG picks its
+// circles from here, instead of merging its thousands of constraints again.
+class ConstraintCircles {
+ public:
+  ConstraintCircles(const ConnectionGraph& g, const PartSet& within, double angular_tolerance,
+                    double relative_zero);
+  struct LinkWeight {
+    int circle;
+    bool a_moves;  // the constraints of the link's part a moving against b (else b against a)
+    int plus, minus;
+  };
+  [[nodiscard]] const std::vector<Vec3>& normals() const { return normals_; }
+  [[nodiscard]] const std::vector<LinkWeight>& of_link(int link) const {
+    return links_[static_cast<std::size_t>(link)];
+  }
+
+ private:
+  std::vector<Vec3> normals_;
+  std::vector<std::vector<LinkWeight>> links_;  // per link of the graph
+};
+
 // Calls `found(moving, still, motion)` for each locally free partitioning of `node` once, until
 // it returns false; returns false then. `moving` is locally free along `motion` (a translation
 // or a suggested twist, moving against still). `suggested`: the graph's suggested motions, made
-// here when null (hybrid only). Throws grasp::Error for an empty node, a node of another
+// here when null (hybrid only); `circles`: merged circles of a superset of the node (the node's
+// own, merged here, when null). Throws grasp::Error for an empty node, a node of another
 // universe, or the rigid motion model.
 bool partition(const ConnectionGraph& g, const PartSet& node, const PartitionOptions& options,
                const std::function<bool(const PartSet& moving, const PartSet& still,
                                         const Twist& motion)>& found,
-               PartitionStats* stats = nullptr, const SuggestedMotions* suggested = nullptr);
+               PartitionStats* stats = nullptr, const SuggestedMotions* suggested = nullptr,
+               const ConstraintCircles* circles = nullptr);
 
 }  // namespace grasp
