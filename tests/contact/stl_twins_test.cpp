@@ -164,11 +164,20 @@ TEST_P(StlTwinPlan, SameAndOrGraphAsTheOriginal) {
   test::TempDir dir("grasp_stl_twin");
   const Assembly twin = stl_twin(exact, dir);
   const PlanResult re = plan(exact, analyse_assembly(exact, {}).graph, PlanRequest{});
-  const PlanResult rt = plan(twin, analyse_assembly(twin, {}).graph, PlanRequest{});
+  const ConnectionGraph twin_graph = analyse_assembly(twin, {}).graph;
+  const PlanResult rt = plan(twin, twin_graph, PlanRequest{});
   EXPECT_EQ(rt.status, re.status);
   EXPECT_EQ(rt.graph.tree_count_string(), re.graph.tree_count_string());
   EXPECT_EQ(rt.sequence.size(), re.sequence.size());
   EXPECT_FALSE(re.sequence.empty());
+  // PARTITION's candidates on the faceted twin (merged normals, snapped vertices) miss nothing
+  // SEPARABLE accepts: the same graph again.
+  PlanRequest by_partition;
+  by_partition.method = Method::partition;
+  const PlanResult rp = plan(twin, twin_graph, by_partition);
+  EXPECT_EQ(rp.graph.node_count(), rt.graph.node_count());
+  EXPECT_EQ(rp.graph.arc_count(), rt.graph.arc_count());
+  EXPECT_EQ(rp.graph.tree_count_string(), re.graph.tree_count_string());
 }
 
 // The angular-contact bearing's twin plans like the original (8! AND-trees, 9 steps). Its
@@ -183,12 +192,17 @@ TEST(StlTwinBearingPlan, AngularTwinComesApartLikeTheOriginal) {
   test::TempDir dir("grasp_stl_twin");
   const Assembly twin = stl_twin(exact, dir);
   const PlanResult re = plan(exact, complete_assembly(exact), PlanRequest{});
-  const PlanResult rt = plan(twin, complete_assembly(twin), PlanRequest{});
+  const ConnectionGraph twin_graph = complete_assembly(twin);
+  const PlanResult rt = plan(twin, twin_graph, PlanRequest{});
   ASSERT_EQ(re.status, ExpandStatus::complete) << re.reason;
   ASSERT_EQ(rt.status, ExpandStatus::complete) << rt.reason;
   EXPECT_EQ(re.graph.tree_count_string(), "40320");
   EXPECT_EQ(rt.graph.tree_count_string(), "40320");
   EXPECT_EQ(rt.sequence.size(), 9u);
+  // The balls' sampled curved contacts and the rings' fitted axes under PARTITION too.
+  PlanRequest by_partition;
+  by_partition.method = Method::partition;
+  EXPECT_EQ(plan(twin, twin_graph, by_partition).graph.tree_count_string(), "40320");
 }
 
 INSTANTIATE_TEST_SUITE_P(Products, StlTwinPlan,

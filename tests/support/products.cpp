@@ -31,7 +31,11 @@ VoxelAssembly sandwich_voxels(int pieces) {
       v.owner[v.index(x, y, 0)] = 0;  // floor
       v.owner[v.index(x, y, 4)] = 1;  // lid
       for (int z = 1; z <= 3; ++z) {
-        if (x == 0 || x == xmax || y == 0 || y == 3) v.owner[v.index(x, y, z)] = 0;
+        if (x == 0 || x == xmax) {
+          v.owner[v.index(x, y, z)] = 0;  // the tray's end walls
+        } else if (y == 0 || y == 3) {
+          v.owner[v.index(x, y, z)] = z <= 2 ? 0 : 1;  // side walls: the tray's, the lid's lips
+        }
       }
     }
   }
