@@ -129,6 +129,59 @@ int dot_sign(const Vec3& a, const Vec3& b) {
   return expansion_sign(e, n);
 }
 
+namespace {
+
+// Circle k's crossings with the other circles of `normals`, sorted and grouped.
+std::vector<std::vector<NdbgCrossing>> sorted_crossings(const std::vector<Vec3>& normals, int k) {
+  const Vec3& nk = normals[static_cast<std::size_t>(k)];
+  const auto normal = [&](int c) -> const Vec3& { return normals[static_cast<std::size_t>(c)]; };
+  // Reference vectors a, b spanning the circle's plane (projected), b turned +90° about n_k.
+  int small = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(nk[i]) < std::abs(nk[small])) small = i;
+  const Vec3 a = nk.cross(Vec3::Unit(small));
+  const Vec3 b = nk.cross(a);
+  // The point s·(n_k × n_m): its coordinates along b and a are s·det[n_k, n_m, b], s·det[…, a].
+  const auto half_of = [&](const NdbgCrossing& e) {
+    const int y = e.sign * orientation(nk, normal(e.other), b);
+    if (y != 0) return y > 0 ? 0 : 1;
+    return e.sign * orientation(nk, normal(e.other), a) > 0 ? 0 : 1;
+  };
+  std::vector<std::pair<int, NdbgCrossing>> keyed;
+  keyed.reserve(2 * normals.size());
+  for (int m = 0; m < static_cast<int>(normals.size()); ++m) {
+    if (m == k) continue;
+    for (int s : {1, -1}) {
+      const NdbgCrossing e{m, s};
+      keyed.emplace_back(half_of(e), e);
+    }
+  }
+  // Within a half, v1 before v2 when v2 is counter-clockwise of v1 about n_k:
+  // n_k·(v1 × v2) = s1·s2·|n_k|²·det[n_k, n_m1, n_m2] > 0.
+  const auto before = [&](const std::pair<int, NdbgCrossing>& x,
+                          const std::pair<int, NdbgCrossing>& y) {
+    if (x.first != y.first) return x.first < y.first;
+    if (x.second.other == y.second.other) return false;  // same circle, same half: same point
+    return x.second.sign * y.second.sign *
+               orientation(nk, normal(x.second.other), normal(y.second.other)) >
+           0;
+  };
+  std::sort(keyed.begin(), keyed.end(), before);
+  std::vector<std::vector<NdbgCrossing>> groups;
+  for (std::size_t i = 0; i < keyed.size(); ++i) {
+    if (i == 0 || before(keyed[i - 1], keyed[i])) groups.emplace_back();
+    groups.back().push_back(keyed[i].second);
+  }
+  return groups;
+}
+
+}  // namespace
+
+CrossingOrder::CrossingOrder(std::vector<Vec3> normals) : normals_(std::move(normals)) {
+  groups_.resize(normals_.size());
+  for (int c = 0; c < circles(); ++c) groups_[static_cast<std::size_t>(c)] = sorted_crossings(normals_, c);
+}
+
 int assign_circle(std::vector<Vec3>& normals, const Vec3& n, double cos_tolerance,
                   double relative_zero, int& sign) {
   // Round-off entries cleared, then normalised (as local freedom cleans its rows).
@@ -194,10 +247,37 @@ TranslationNdbg::TranslationNdbg(int parts, std::vector<std::pair<int, int>> arc
   finish();
 }
 
-void TranslationNdbg::finish() {
+TranslationNdbg::TranslationNdbg(int parts, std::vector<std::pair<int, int>> arcs,
+                                 std::vector<NdbgCircle> circles, const CrossingOrder& order,
+                                 const std::vector<int>& ids, const NdbgOptions& options)
+    : parts_(parts), arcs_(std::move(arcs)), options_(options), circles_(std::move(circles)) {
+  const BlockingGraph probe(parts_, arcs_);  // validates the arcs
+  if (ids.size() != circles_.size())
+    throw Error("non-directional blocking graph: one crossing-order id per circle needed");
+  for (const NdbgCircle& c : circles_)
+    for (const NdbgCircle::Weight& w : c.weights) {
+      if (w.arc < 0 || w.arc >= probe.arc_ids())
+        throw Error("non-directional blocking graph: a circle weighs on an arc that does not exist");
+      stats_.constraints += w.plus + w.minus;
+    }
+  for (const int id : ids)
+    if (id < 0 || id >= order.circles())
+      throw Error("non-directional blocking graph: a circle id outside the crossing order");
+  finish(&order, &ids);
+}
+
+void TranslationNdbg::finish(const CrossingOrder* order, const std::vector<int>* ids) {
   signs_.assign(circles_.size(), 0);
   const int k = circles();
   stats_.circles = k;
+  std::vector<int> local;  // crossing-order id → circle here, or −1
+  if (order != nullptr) {
+    local.assign(static_cast<std::size_t>(order->circles()), -1);
+    for (int c = 0; c < k; ++c) local[static_cast<std::size_t>((*ids)[static_cast<std::size_t>(c)])] = c;
+  }
+  std::vector<Vec3> normals;
+  if (order == nullptr)
+    for (const NdbgCircle& c : circles_) normals.push_back(c.normal);
   if (k == 0) {
     stats_.faces = 1;
   } else if (k == 1) {
@@ -206,7 +286,20 @@ void TranslationNdbg::finish() {
   } else {
     groups_.resize(static_cast<std::size_t>(k));
     for (int c = 0; c < k; ++c) {
-      groups_[static_cast<std::size_t>(c)] = vertex_groups(c);
+      if (order == nullptr) {
+        groups_[static_cast<std::size_t>(c)] = sorted_crossings(normals, c);
+      } else {
+        // The superset's order restricted to these circles; groups left empty vanish.
+        std::vector<std::vector<Entry>>& mine = groups_[static_cast<std::size_t>(c)];
+        for (const std::vector<NdbgCrossing>& g : order->of((*ids)[static_cast<std::size_t>(c)])) {
+          std::vector<Entry> kept;
+          for (const NdbgCrossing& e : g) {
+            const int o = local[static_cast<std::size_t>(e.other)];
+            if (o >= 0) kept.push_back({o, e.sign});
+          }
+          if (!kept.empty()) mine.push_back(std::move(kept));
+        }
+      }
       const std::vector<std::vector<Entry>>& groups = groups_[static_cast<std::size_t>(c)];
       stats_.edges += static_cast<std::int64_t>(groups.size());
       for (const std::vector<Entry>& g : groups) {
@@ -218,47 +311,6 @@ void TranslationNdbg::finish() {
   }
 }
 
-std::vector<std::vector<TranslationNdbg::Entry>> TranslationNdbg::vertex_groups(int k) const {
-  const Vec3& nk = circle_normal(k);
-  // Reference vectors a, b spanning the circle's plane (projected), b turned +90° about n_k.
-  int small = 0;
-  for (int i = 1; i < 3; ++i)
-    if (std::abs(nk[i]) < std::abs(nk[small])) small = i;
-  const Vec3 a = nk.cross(Vec3::Unit(small));
-  const Vec3 b = nk.cross(a);
-  std::vector<Entry> entries;
-  std::vector<int> half;
-  for (int m = 0; m < circles(); ++m) {
-    if (m == k) continue;
-    entries.push_back({m, 1});
-    entries.push_back({m, -1});
-  }
-  // The point s·(n_k × n_m): its coordinates along b and a are s·det[n_k, n_m, b], s·det[…, a].
-  const auto half_of = [&](const Entry& e) {
-    const int y = e.sign * orientation(nk, circle_normal(e.other), b);
-    if (y != 0) return y > 0 ? 0 : 1;
-    return e.sign * orientation(nk, circle_normal(e.other), a) > 0 ? 0 : 1;
-  };
-  std::vector<std::pair<int, Entry>> keyed;
-  keyed.reserve(entries.size());
-  for (const Entry& e : entries) keyed.emplace_back(half_of(e), e);
-  // Within a half, v1 before v2 when v2 is counter-clockwise of v1 about n_k:
-  // n_k·(v1 × v2) = s1·s2·|n_k|²·det[n_k, n_m1, n_m2] > 0.
-  const auto before = [&](const std::pair<int, Entry>& x, const std::pair<int, Entry>& y) {
-    if (x.first != y.first) return x.first < y.first;
-    if (x.second.other == y.second.other) return false;  // same circle, same half: same point
-    return x.second.sign * y.second.sign *
-               orientation(nk, circle_normal(x.second.other), circle_normal(y.second.other)) >
-           0;
-  };
-  std::sort(keyed.begin(), keyed.end(), before);
-  std::vector<std::vector<Entry>> groups;
-  for (std::size_t i = 0; i < keyed.size(); ++i) {
-    if (i == 0 || before(keyed[i - 1], keyed[i])) groups.emplace_back();
-    groups.back().push_back(keyed[i].second);
-  }
-  return groups;
-}
 
 void TranslationNdbg::set_sign(int circle, int sign, BlockingGraph& g) {
   const int old = signs_[circle];
@@ -348,13 +400,19 @@ bool TranslationNdbg::traverse(
       for (std::size_t i = 0; i < groups.size(); ++i) clusters.push_back({static_cast<int>(i)});
     }
     // The first cluster's DBG directly: the sign of every circle at its first vertex.
+    // (The circles through the first vertex or its cluster slide there: no predicate needed.)
     const Entry& e0 = groups[static_cast<std::size_t>(clusters.front().front())].front();
+    ++epoch_;
+    at_first_.resize(static_cast<std::size_t>(k), 0);
+    at_first_[static_cast<std::size_t>(c)] = epoch_;
+    for (int gi : clusters.front())
+      for (const Entry& e : groups[static_cast<std::size_t>(gi)]) at_first_[static_cast<std::size_t>(e.other)] = epoch_;
     for (int m = 0; m < k; ++m) {
-      const int s = m == c ? 0 : e0.sign * orientation(circle_normal(m), nk, circle_normal(e0.other));
+      const int s = at_first_[static_cast<std::size_t>(m)] == epoch_
+                        ? 0
+                        : e0.sign * orientation(circle_normal(m), nk, circle_normal(e0.other));
       set_sign(m, s, g);
     }
-    for (int gi : clusters.front())
-      for (const Entry& e : groups[static_cast<std::size_t>(gi)]) set_sign(e.other, 0, g);
     const std::size_t nc = clusters.size();
     for (std::size_t ci = 0; ci < nc; ++ci) {
       const std::vector<int>& cl = clusters[ci];

@@ -215,6 +215,7 @@ ConstraintCircles::ConstraintCircles(const ConnectionGraph& g, const PartSet& wi
       ++(sign > 0 ? it->plus : it->minus);
     }
   }
+  order_ = std::make_unique<CrossingOrder>(normals_);
 }
 
 bool partition(const ConnectionGraph& g, const PartSet& node, const PartitionOptions& options,
@@ -254,6 +255,7 @@ bool partition(const ConnectionGraph& g, const PartSet& node, const PartitionOpt
     circles = &own_circles.emplace(g, node, options.angular_tolerance, options.relative_zero);
   // The node's circles, numbered in order of first use, and their weights on its arcs.
   std::vector<NdbgCircle> used;
+  std::vector<int> ids;  // per used circle, its index in `circles`
   std::vector<int> local_circle(circles->normals().size(), -1);
   for (std::size_t li = 0; li < g.links.size(); ++li) {
     if (!l.link_inside[li]) continue;
@@ -262,6 +264,7 @@ bool partition(const ConnectionGraph& g, const PartSet& node, const PartitionOpt
       if (c < 0) {
         c = static_cast<int>(used.size());
         used.push_back({circles->normals()[static_cast<std::size_t>(w.circle)], {}});
+        ids.push_back(w.circle);
       }
       used[static_cast<std::size_t>(c)].weights.push_back(
           {l.link_arc[li] + (w.a_moves ? 0 : 1), w.plus, w.minus});
@@ -271,7 +274,7 @@ bool partition(const ConnectionGraph& g, const PartSet& node, const PartitionOpt
   no.angular_tolerance = options.angular_tolerance;
   no.relative_zero = options.relative_zero;
   no.snap_angle = options.snap ? 2.0 * options.angular_tolerance : 0.0;
-  TranslationNdbg ndbg(n, l.arcs, std::move(used), no);
+  TranslationNdbg ndbg(n, l.arcs, std::move(used), circles->order(), ids, no);
   st.arrangement_seconds += seconds_since(t0);
   t0 = Clock::now();
   bool go = ndbg.traverse(

@@ -75,6 +75,29 @@ struct NdbgCircle {
   std::vector<Weight> weights;  // one per arc
 };
 
+// A vertex of circle k: the point sign·(n_k × n_other) where circle `other` crosses it.
+struct NdbgCrossing {
+  int other = -1;
+  int sign = 1;
+};
+
+// Every circle's crossings with the others, counter-clockwise about its normal, equal points
+// grouped (exactly): the sorted vertices of the arrangement. The order restricted to a subset of
+// the circles is the subset's order, so a planning run sorts its assembly's circles once and
+// every node's NDBG filters. O(k² log k) predicates for k circles.
+class CrossingOrder {
+ public:
+  explicit CrossingOrder(std::vector<Vec3> normals);
+  [[nodiscard]] int circles() const { return static_cast<int>(normals_.size()); }
+  [[nodiscard]] const std::vector<std::vector<NdbgCrossing>>& of(int circle) const {
+    return groups_[static_cast<std::size_t>(circle)];
+  }
+
+ private:
+  std::vector<Vec3> normals_;
+  std::vector<std::vector<std::vector<NdbgCrossing>>> groups_;
+};
+
 // The merging rule (docs/design.md): `n` cleaned (entries below relative_zero of the largest set
 // to zero) and normalised goes on the first of `normals` within the angle whose cosine is
 // `cos_tolerance` of it or of its opposite (`sign` ±1), else is appended. Returns the circle's
@@ -104,6 +127,11 @@ class TranslationNdbg {
   // accessors below are then empty. Throws grasp::Error for an arc id out of range.
   TranslationNdbg(int parts, std::vector<std::pair<int, int>> arcs,
                   std::vector<NdbgCircle> circles, const NdbgOptions& options = {});
+  // The same with the vertices taken from `order`, a crossing order of a superset of the circles:
+  // circle c here is circle ids[c] there (same normal). Nothing is sorted.
+  TranslationNdbg(int parts, std::vector<std::pair<int, int>> arcs,
+                  std::vector<NdbgCircle> circles, const CrossingOrder& order,
+                  const std::vector<int>& ids, const NdbgOptions& options = {});
 
   [[nodiscard]] int parts() const { return parts_; }
   [[nodiscard]] int circles() const { return static_cast<int>(circles_.size()); }
@@ -126,13 +154,10 @@ class TranslationNdbg {
   [[nodiscard]] const NdbgStats& stats() const { return stats_; }
 
  private:
-  struct Entry {  // a vertex of circle k: sign · (n_k × n_other)
-    int other;
-    int sign;
-  };
-  void finish();  // the vertices of every circle, sorted, and the counts
+  using Entry = NdbgCrossing;
+  // The vertices of every circle (sorted here, or filtered from `order`), and the counts.
+  void finish(const CrossingOrder* order = nullptr, const std::vector<int>* ids = nullptr);
   void set_sign(int circle, int sign, BlockingGraph& g);
-  [[nodiscard]] std::vector<std::vector<Entry>> vertex_groups(int k) const;
   std::vector<std::vector<std::vector<Entry>>> groups_;  // per circle, its vertices in order
 
   int parts_;
@@ -142,6 +167,8 @@ class TranslationNdbg {
   std::vector<NdbgCircle> circles_;
   std::vector<int> circle_of_, sign_of_;  // per constraint (the first constructor's)
   std::vector<signed char> signs_;             // the traversal's current cell
+  std::vector<std::uint32_t> at_first_;        // marks (epoch_) of the circles at a walk's start
+  std::uint32_t epoch_ = 0;
   NdbgStats stats_;
 };
 

@@ -27,6 +27,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -98,10 +99,13 @@ class ConstraintCircles {
   [[nodiscard]] const std::vector<LinkWeight>& of_link(int link) const {
     return links_[static_cast<std::size_t>(link)];
   }
+  // The circles' crossings, sorted once (every node's arrangement filters them).
+  [[nodiscard]] const CrossingOrder& order() const { return *order_; }
 
  private:
   std::vector<Vec3> normals_;
   std::vector<std::vector<LinkWeight>> links_;  // per link of the graph
+  std::unique_ptr<CrossingOrder> order_;
 };
 
 // Calls `found(moving, still, motion)` for each locally free partitioning of `node` once, until
