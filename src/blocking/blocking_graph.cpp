@@ -182,7 +182,7 @@ PartSet parts_of(const ReducedGraph& r, const NodeSet& nodes) {
   PartSet s(r.parts);
   for (std::size_t c = 0; c < nodes.size(); ++c)
     if (nodes[c])
-      for (const int p : r.members[c].members()) s.insert(p);
+      r.members[c].for_each([&](int p) { s.insert(p); });
   return s;
 }
 

@@ -43,6 +43,12 @@ bool PartSet::is_subset_of(const PartSet& o) const {
   return true;
 }
 
+int PartSet::first() const {
+  for (std::size_t i = 0; i < words_.size(); ++i)
+    if (words_[i] != 0) return static_cast<int>(i * 64) + std::countr_zero(words_[i]);
+  return -1;
+}
+
 std::vector<int> PartSet::members() const {
   std::vector<int> out;
   for (std::size_t i = 0; i < words_.size(); ++i) {

@@ -90,34 +90,44 @@ DecomposeOutcome PartitionDecomposer::decompose(const PartSet& node,
   if (circles_ == nullptr)
     circles_ = std::make_unique<ConstraintCircles>(ctx.graph(), PartSet::all(ctx.part_count()),
                                                    o.angular_tolerance, o.relative_zero);
-  // Every locally free partitioning first (no SEPARABLE call yet: the NDBG's work), then the
-  // tests in order of the smaller side's size, then of the first side's parts: a lazy
-  // `--graph one` tries taking off single parts and small groups before splitting the product
-  // in halves, which reaches a complete tree with the fewest dead ends.
-  const int lowest = node.members().front();
-  std::vector<Partitioning> candidates;
+  // The first kPartitionBatch locally free partitionings are collected (no SEPARABLE call yet:
+  // the NDBG's work) and tested in the order of CONN-PARTITIONINGS (fig. 3.9), approximately —
+  // by the pivot, the lowest part of the first side; then by the first side's size; then by its
+  // parts — which reaches a first AND-tree with few dead ends (model-engine-42: 6 857 SEPARABLE
+  // calls, against 101 258 in the NDBG's discovery order). Any further ones are tested as they
+  // come, so that `--graph one` on a node with very many free splits (a board of 400 chips: 800
+  // per node) stops the enumeration at its first success.
+  const int lowest = node.first();
+  std::vector<Partitioning> batch;
+  bool flushed = false, go = true;
+  const auto flush = [&] {
+    flushed = true;
+    std::vector<std::pair<int, int>> key(batch.size());
+    for (std::size_t i = 0; i < batch.size(); ++i)
+      key[i] = {batch[i].first.first(), batch[i].first.size()};
+    std::vector<std::size_t> order(batch.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      if (key[a] != key[b]) return key[a] < key[b];
+      return batch[a].first < batch[b].first;
+    });
+    for (const std::size_t i : order)
+      if (!test_candidate(batch[i], ctx, separability, sink, r)) return false;
+    return true;
+  };
   partition(
       ctx.graph(), node, o,
       [&](const PartSet& moving, const PartSet& still, const Twist&) {
         // As CONN-PARTITIONINGS gives them: the node's lowest part in the second set.
         const bool moving_has_lowest = moving.contains(lowest);
-        candidates.push_back({moving_has_lowest ? still : moving, moving_has_lowest ? moving : still});
-        return !ctx.interrupt().triggered();
+        Partitioning p{moving_has_lowest ? still : moving, moving_has_lowest ? moving : still};
+        if (flushed) return go = test_candidate(p, ctx, separability, sink, r);
+        batch.push_back(std::move(p));
+        if (batch.size() == kPartitionBatch) return go = flush();
+        return go = !ctx.interrupt().triggered();
       },
       &r.stats.partition, suggested_.get(), circles_.get());
-  // The order of CONN-PARTITIONINGS (fig. 3.9), approximately: by the pivot, the lowest part of
-  // the first side; then by the first side's size; then by its parts.
-  std::vector<std::pair<int, int>> key(candidates.size());
-  for (std::size_t i = 0; i < candidates.size(); ++i)
-    key[i] = {candidates[i].first.members().front(), candidates[i].first.size()};
-  std::vector<std::size_t> order(candidates.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    if (key[a] != key[b]) return key[a] < key[b];
-    return candidates[a].first < candidates[b].first;
-  });
-  for (const std::size_t i : order)
-    if (!test_candidate(candidates[i], ctx, separability, sink, r)) break;
+  if (go && !flushed) flush();
   if (ctx.interrupt().triggered()) r.interrupted = true;
   return r;
 }

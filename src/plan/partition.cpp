@@ -128,7 +128,7 @@ class Reader {
     const auto report = [&](const PartSet& local_free) {
       // `local_free` moves along the motion; the rest of the node stays.
       PartSet moving(node_.universe());
-      for (const int p : local_free.members()) moving.insert(l_.part[static_cast<std::size_t>(p)]);
+      local_free.for_each([&](int p) { moving.insert(l_.part[static_cast<std::size_t>(p)]); });
       PartSet still = node_;
       still -= moving;
       const PartSet& key = moving.contains(lowest_) ? still : moving;

@@ -51,3 +51,24 @@ TEST(Names, DuplicatesGetSuffixes) {
 
 }  // namespace
 }  // namespace grasp
+
+namespace grasp {
+namespace {
+
+// first() and for_each() against members(), across word boundaries.
+TEST(PartSetFirst, LowestMemberAndOrderedVisitAgreeWithMembers) {
+  PartSet s(200);
+  EXPECT_EQ(s.first(), -1);
+  for (int i : {130, 64, 199, 63, 70}) s.insert(i);
+  EXPECT_EQ(s.first(), 63);
+  std::vector<int> seen;
+  s.for_each([&](int i) { seen.push_back(i); });
+  EXPECT_EQ(seen, s.members());
+  EXPECT_EQ(seen, (std::vector<int>{63, 64, 70, 130, 199}));
+  s.erase(63);
+  s.erase(64);
+  EXPECT_EQ(s.first(), 70);
+}
+
+}  // namespace
+}  // namespace grasp

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <bit>
 #include <cstdint>
 #include <initializer_list>
 #include <vector>
@@ -29,6 +30,14 @@ class PartSet {
   [[nodiscard]] PartSet complement() const;
   [[nodiscard]] bool is_subset_of(const PartSet& o) const;
   [[nodiscard]] std::vector<int> members() const;  // increasing
+  [[nodiscard]] int first() const;                 // the lowest member; −1 when empty
+  // Calls f(i) for each member i, increasing, without building a vector.
+  template <class F>
+  void for_each(F&& f) const {
+    for (std::size_t k = 0; k < words_.size(); ++k)
+      for (std::uint64_t w = words_[k]; w != 0; w &= w - 1)
+        f(static_cast<int>(k * 64) + std::countr_zero(w));
+  }
   PartSet& operator|=(const PartSet& o);
   PartSet& operator&=(const PartSet& o);
   PartSet& operator-=(const PartSet& o);

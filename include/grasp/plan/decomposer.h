@@ -137,6 +137,9 @@ class GenerateTestDecomposer final : public Decomposer {
                              PartitionSink& sink) override;
 };
 
+// How many of a node's locally free partitionings the partition method sorts before testing.
+inline constexpr std::size_t kPartitionBatch = 64;
+
 class PartitionDecomposer final : public Decomposer {
  public:
   using Decomposer::Decomposer;
