@@ -104,9 +104,9 @@ void sandwich_full(benchmark::State& state) {
       method_of(state.range(0)));
 }
 
-// The root alone (the thesis' "Node" time): its feasible partitions and the SEPARABLE calls.
-void sandwich_root(benchmark::State& state) {
-  const grasp::Assembly a = sandwich(static_cast<int>(state.range(1)));
+// DECOMPOSE of the whole assembly (the thesis' "Node" time), each iteration in a fresh context,
+// with the partitions and SEPARABLE calls as counters.
+grasp::NodeDecomposition time_root(benchmark::State& state, const grasp::Assembly& a) {
   const grasp::ConnectionGraph g = grasp::complete_assembly(a);
   grasp::PlanRequest o;
   o.method = method_of(state.range(0));
@@ -116,27 +116,22 @@ void sandwich_root(benchmark::State& state) {
     d = grasp::decompose_node(ctx, grasp::PartSet::all(static_cast<int>(a.parts.size())));
     benchmark::DoNotOptimize(d.result.feasible.size());
   }
-  if (d.result.feasible.size() != 2) state.SkipWithError("the root should have two partitions");
   state.counters["partitions"] = static_cast<double>(d.result.feasible.size());
   state.counters["separable_calls"] = static_cast<double>(d.result.stats.candidates);
+  return d;
+}
+
+// The sandwich's root: its two feasible partitions.
+void sandwich_root(benchmark::State& state) {
+  const grasp::NodeDecomposition d = time_root(state, sandwich(static_cast<int>(state.range(1))));
+  if (d.result.feasible.size() != 2) state.SkipWithError("the root should have two partitions");
 }
 
 // The root of a bundled product (the thesis' "Node" time of Table 4.1) by either method, with
 // the SEPARABLE calls and, for partition, the NDBG's share.
 void product_root(benchmark::State& state, const char* file) {
-  const grasp::Assembly a =
-      grasp::load_assembly(std::string(GRASP_DATA_DIR "/assemblies/") + file).assembly;
-  const grasp::ConnectionGraph g = grasp::complete_assembly(a);
-  grasp::PlanRequest o;
-  o.method = method_of(state.range(0));
-  grasp::NodeDecomposition d;
-  for (auto _ : state) {
-    grasp::PlanningContext ctx(a, g, o);
-    d = grasp::decompose_node(ctx, grasp::PartSet::all(static_cast<int>(a.parts.size())));
-    benchmark::DoNotOptimize(d.result.feasible.size());
-  }
-  state.counters["partitions"] = static_cast<double>(d.result.feasible.size());
-  state.counters["separable_calls"] = static_cast<double>(d.result.stats.candidates);
+  const grasp::NodeDecomposition d = time_root(
+      state, grasp::load_assembly(std::string(GRASP_DATA_DIR "/assemblies/") + file).assembly);
   const grasp::PartitionStats& p = d.result.stats.partition;
   state.counters["circles"] = p.arrangement.circles;
   state.counters["vertices"] = static_cast<double>(p.arrangement.vertices);
@@ -197,21 +192,16 @@ void sandwich_sizes(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK(sandwich_root)->Name("sandwich_root")->Apply(sandwich_sizes);
 BENCHMARK(sandwich_full)->Name("sandwich_full")->Apply(sandwich_sizes);
-BENCHMARK_CAPTURE(product_root, friction_tester, "friction-tester.grasp.json")
-    ->ArgName("partition")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
-    ->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK_CAPTURE(product_root, transmission_21, "transmission-21.grasp.json")
-    ->ArgName("partition")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
-    ->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK_CAPTURE(product_root, model_engine_42, "model-engine-42.grasp.json")
-    ->ArgName("partition")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
-    ->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK_CAPTURE(product_tree, friction_tester, "friction-tester.grasp.json")
-    ->ArgName("partition")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
-    ->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK_CAPTURE(product_tree, model_engine_42, "model-engine-42.grasp.json")
-    ->ArgName("partition")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
-    ->Repetitions(5)->ReportAggregatesOnly(true);
+// Both methods, 5 repetitions, the median reported.
+void both_methods(benchmark::internal::Benchmark* b) {
+  b->ArgName("partition")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Repetitions(5)
+      ->ReportAggregatesOnly(true);
+}
+BENCHMARK_CAPTURE(product_root, friction_tester, "friction-tester.grasp.json")->Apply(both_methods);
+BENCHMARK_CAPTURE(product_root, transmission_21, "transmission-21.grasp.json")->Apply(both_methods);
+BENCHMARK_CAPTURE(product_root, model_engine_42, "model-engine-42.grasp.json")->Apply(both_methods);
+BENCHMARK_CAPTURE(product_tree, friction_tester, "friction-tester.grasp.json")->Apply(both_methods);
+BENCHMARK_CAPTURE(product_tree, model_engine_42, "model-engine-42.grasp.json")->Apply(both_methods);
 BENCHMARK(crate_full)
     ->Name("plan_full/crate")
     ->Unit(benchmark::kMillisecond)
