@@ -223,6 +223,18 @@ std::vector<std::string> bundled() {
   return files;
 }
 
+// The examples the oracle tests load: all of them in Release; in a sanitizer build, where
+// loading and contact detection of the larger products take most of a minute, the small ones.
+std::vector<std::string> oracle_examples() {
+  std::vector<std::string> files = bundled();
+  if (!kReduced) return files;
+  const std::set<std::string> small = {"blocks.obj", "clevis.grasp.json", "crate.grasp.json",
+                                       "model-engine-12.grasp.json", "simple.grasp.json",
+                                       "transmission-11.grasp.json"};
+  std::erase_if(files, [&](const std::string& f) { return small.count(f) == 0; });
+  return files;
+}
+
 struct Loaded {
   Assembly assembly;
   ConnectionGraph graph;
@@ -269,7 +281,7 @@ TEST(Partition, EqualsTheCubicOracleOnRandomBoxAssemblies) {
 }
 
 TEST(Partition, EqualsTheCubicOracleOnEveryBundledExample) {
-  for (const std::string& file : bundled()) {
+  for (const std::string& file : oracle_examples()) {
     SCOPED_TRACE(file);
     const Loaded l = load(file);
     const int n = l.graph.part_count;
@@ -335,7 +347,7 @@ int check_cells(const ConnectionGraph& graph, int directions, std::mt19937& rng)
 
 TEST(Partition, NdbgCellsHoldTheDirectDbgOfBundledExamples) {
   std::mt19937 rng(41);
-  for (const std::string& file : bundled()) {
+  for (const std::string& file : oracle_examples()) {
     SCOPED_TRACE(file);
     EXPECT_GT(check_cells(load(file).graph, kDirections, rng), kDirections * 9 / 10);
   }
