@@ -237,6 +237,11 @@ TranslationNdbg::TranslationNdbg(int parts, std::vector<std::pair<int, int>> arc
 TranslationNdbg::TranslationNdbg(int parts, std::vector<std::pair<int, int>> arcs,
                                  std::vector<NdbgCircle> circles, const NdbgOptions& options)
     : parts_(parts), arcs_(std::move(arcs)), options_(options), circles_(std::move(circles)) {
+  check_circles();
+  finish();
+}
+
+void TranslationNdbg::check_circles() {
   const BlockingGraph probe(parts_, arcs_);  // validates the arcs
   for (const NdbgCircle& c : circles_)
     for (const NdbgCircle::Weight& w : c.weights) {
@@ -244,22 +249,15 @@ TranslationNdbg::TranslationNdbg(int parts, std::vector<std::pair<int, int>> arc
         throw Error("non-directional blocking graph: a circle weighs on an arc that does not exist");
       stats_.constraints += w.plus + w.minus;
     }
-  finish();
 }
 
 TranslationNdbg::TranslationNdbg(int parts, std::vector<std::pair<int, int>> arcs,
                                  std::vector<NdbgCircle> circles, const CrossingOrder& order,
                                  const std::vector<int>& ids, const NdbgOptions& options)
     : parts_(parts), arcs_(std::move(arcs)), options_(options), circles_(std::move(circles)) {
-  const BlockingGraph probe(parts_, arcs_);  // validates the arcs
   if (ids.size() != circles_.size())
     throw Error("non-directional blocking graph: one crossing-order id per circle needed");
-  for (const NdbgCircle& c : circles_)
-    for (const NdbgCircle::Weight& w : c.weights) {
-      if (w.arc < 0 || w.arc >= probe.arc_ids())
-        throw Error("non-directional blocking graph: a circle weighs on an arc that does not exist");
-      stats_.constraints += w.plus + w.minus;
-    }
+  check_circles();
   for (const int id : ids)
     if (id < 0 || id >= order.circles())
       throw Error("non-directional blocking graph: a circle id outside the crossing order");

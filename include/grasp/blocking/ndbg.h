@@ -157,6 +157,7 @@ class TranslationNdbg {
   using Entry = NdbgCrossing;
   // The vertices of every circle (sorted here, or filtered from `order`), and the counts.
   void finish(const CrossingOrder* order = nullptr, const std::vector<int>* ids = nullptr);
+  void check_circles();  // arcs and weights of given circles; counts their constraints
   void set_sign(int circle, int sign, BlockingGraph& g);
   std::vector<std::vector<std::vector<Entry>>> groups_;  // per circle, its vertices in order
 
