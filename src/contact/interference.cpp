@@ -200,17 +200,34 @@ double distance_beyond(const detail::PartFeatures& f, const Vec3& p, double at_l
       p, [&](int t) { return distance_to_triangle(f.part->mesh, t, p); }, best);
 }
 
+// Whether a triangle of the part lies within r of p.
+bool near_surface(const detail::PartFeatures& f, const Vec3& p, double r) {
+  bool near = false;
+  Box3 box;
+  box.extend(p);
+  f.triangles.query(box.inflated(r), [&](int t) {
+    if (!near && distance_to_triangle(f.part->mesh, t, p) <= r) near = true;
+  });
+  return near;
+}
+
+// Samples of x whose depth in y is measured exactly, at most: the nearest-triangle search can
+// cost a pass over all of y's triangles (from the centre of a sphere every triangle is about as
+// near), and a damaged file with a ball three orders of magnitude too large made that 25 s. Fewer
+// samples are that deep in any sound assembly; beyond them an even spread is measured, and the
+// depth reported is the largest of those ("about", in the warning).
+constexpr std::size_t kMaxMeasuredSamples = 256;
+
 // Deepest sample of x's surface inside y (0 when none is deeper than the threshold).
 double sample_depth(const detail::PartFeatures& x, const detail::PartFeatures& y,
                     double threshold) {
   const TriangleMesh& m = x.part->mesh;
   const Box3 region = y.box.inflated(-threshold);
   if (region.empty()) return 0.0;
-  double depth = 0.0;
+  std::vector<Vec3> deep;  // farther than the threshold from y's surface, and inside y
   auto test = [&](const Vec3& p) {
-    if (!region.overlaps(Box3{p, p})) return;
-    const double d = distance_beyond(y, p, threshold);
-    if (d > threshold && d > depth && inside(y, p)) depth = d;
+    if (!region.overlaps(Box3{p, p}) || near_surface(y, p, threshold)) return;
+    if (inside(y, p)) deep.push_back(p);
   };
   for (const Vec3& v : m.vertices) test(v);
   for (const auto& e : x.topology.edges()) test(0.5 * (m.vertices[e.v0] + m.vertices[e.v1]));
@@ -218,6 +235,11 @@ double sample_depth(const detail::PartFeatures& x, const detail::PartFeatures& y
     const int i = static_cast<int>(t);
     test((m.corner(i, 0) + m.corner(i, 1) + m.corner(i, 2)) / 3.0);
   }
+  double depth = 0.0;
+  const std::size_t stride = std::max<std::size_t>(1, (deep.size() + kMaxMeasuredSamples - 1) /
+                                                          kMaxMeasuredSamples);
+  for (std::size_t k = 0; k < deep.size(); k += stride)
+    depth = std::max(depth, distance_beyond(y, deep[k], threshold));
   return depth;
 }
 

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "contact/contact_test_util.h"
@@ -67,6 +68,24 @@ TEST_P(InterferenceTest, PartInsideAnotherInterferes) {
   ASSERT_EQ(found.size(), 1u);
   // The inner cube's corner (2, 2, 2) is 2 from every wall of the outer one.
   EXPECT_NEAR(found[0].depth, 2.0, 1e-9);
+}
+
+// Found by corrupting a bearing's STEP file: a ball 500 times too large around the rest. Every
+// sample of the small parts then lies deep inside it, and from near its centre all its triangles
+// are about as far, so each exact depth cost a pass over them all (25 s for the bearing). The
+// depth is still that of the deepest sample: the small ball's surface point nearest the big
+// ball's centre, R − (|c| − r), less the chord sag of the coarse meshes.
+TEST_P(InterferenceTest, PartsDeepInsideAHugeBallKeepTheirDepth) {
+  const bool a = GetParam();
+  const double R = 3000.0, r = 3.0;
+  const Vec3 c(16.0, 0.0, 0.0);
+  const auto found = check({make_ball("huge", {0, 0, 0}, R, 40, a), make_ball("small", c, r, 40, a)});
+  ASSERT_EQ(found.size(), 1u);
+  const double expected = R - (c.norm() - r);
+  // The huge ball's mesh lies inside its sphere by at most its sag R (1 − cos(π/40)); the small
+  // ball's samples lie on or inside its sphere, so the deepest is at most the sphere's.
+  EXPECT_LE(found[0].depth, expected + 1e-9);
+  EXPECT_GE(found[0].depth, expected - R * (1 - std::cos(std::numbers::pi / 40)) - 0.1 * r);
 }
 
 TEST_P(InterferenceTest, OverlapWithinToleranceIsNotReported) {
