@@ -54,6 +54,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+add_subdirectory(web)
 add_subdirectory(src)
 add_subdirectory(apps/grasp)
 add_subdirectory(tools)

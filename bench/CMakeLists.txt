@@ -17,3 +17,9 @@ add_executable(grasp_products_table products_table.cpp)
 target_compile_definitions(grasp_products_table PRIVATE
   GRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/data" GRASP_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 target_link_libraries(grasp_products_table PRIVATE grasp::core CLI11::CLI11 grasp_warnings)
+
+# Loading the bundled STEP files in this process and in an isolated child (docs/robustness.md);
+# scripts/bench-isolation prints the table.
+add_executable(grasp_load_bench load_bench.cpp)
+target_compile_definitions(grasp_load_bench PRIVATE GRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_link_libraries(grasp_load_bench PRIVATE grasp::core benchmark::benchmark grasp_warnings)

@@ -24,6 +24,9 @@ add_library(grasp::model ALIAS grasp_model)
 
 add_library(grasp_io
   io/load.cpp
+  io/isolated_load.cpp
+  io/serialise.cpp
+  io/precheck.cpp
   io/facets.cpp
   io/mesh_repair.cpp
   io/curved_facets.cpp
@@ -78,6 +81,7 @@ add_library(grasp_report
   report/detail/numbers.cpp
   report/connection_graph_report.cpp
   report/plan_report.cpp
+  report/animation.cpp
 )
 target_include_directories(grasp_report PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(grasp_report PUBLIC grasp::contact grasp::plan nlohmann_json::nlohmann_json
@@ -88,3 +92,21 @@ add_library(grasp_core INTERFACE)
 target_link_libraries(grasp_core INTERFACE grasp::geom grasp::model grasp::io grasp::contact
                       grasp::blocking grasp::motion grasp::sweep grasp::plan grasp::report)
 add_library(grasp::core ALIAS grasp_core)
+
+# The HTML report: the viewer's script and style are bundled from web/ at build time
+# (three.js from the committed npm lock file), so only the CLI and its tests wait for them.
+add_library(grasp_report_html report/html_report.cpp)
+target_include_directories(grasp_report_html PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(grasp_report_html PUBLIC grasp::report PRIVATE grasp::render
+                      grasp_report_assets grasp_warnings)
+add_library(grasp::report_html ALIAS grasp_report_html)
+
+# Still images without a GPU (docs/render.md): the software rasteriser and PNG files. Its
+# fit_camera reads the ViewFrame struct of report/animation.h (a header-only use, no link).
+find_package(ZLIB REQUIRED)
+add_library(grasp_render
+  render/raster.cpp
+  render/png.cpp
+)
+target_link_libraries(grasp_render PUBLIC grasp::model PRIVATE grasp_warnings ZLIB::ZLIB)
+add_library(grasp::render ALIAS grasp_render)

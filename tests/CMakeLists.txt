@@ -55,6 +55,8 @@ grasp_test(grasp_io_tests
   io/step_export_test.cpp
   io/occt_mesh_recovery_test.cpp
   io/occt_freeform_test.cpp
+  io/precheck_test.cpp
+  io/isolation_test.cpp
 )
 # occt_mesh_recovery_test.cpp builds broken B-rep solids in memory, reads STEP and meshes them
 # itself; occt_freeform_test.cpp converts exact solids to B-splines (BRepBuilderAPI_NurbsConvert).
@@ -86,15 +88,50 @@ grasp_test(grasp_mesh_repair_tests
 )
 grasp_test(grasp_report_tests
   report/plan_report_test.cpp
+  report/animation_test.cpp
   report/plan_words_examples_test.cpp
+  report/html_report_test.cpp
 )
+target_link_libraries(grasp_report_tests PRIVATE grasp::report_html)
 grasp_test(grasp_cli_tests
   apps/cli_test.cpp
 )
 add_dependencies(grasp_cli_tests grasp)
+# Damaged input through the CLI (docs/robustness.md): the files kept from crashes and hangs, and
+# corrupted copies of every bundled example (Release only: some 2800 runs of the program).
+if(NOT GRASP_SANITIZE AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_executable(grasp_damaged_input_tests apps/damaged_input_test.cpp)
+  target_link_libraries(grasp_damaged_input_tests PRIVATE grasp_test_support GTest::gtest_main
+                        grasp_warnings)
+  gtest_discover_tests(grasp_damaged_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1500)
+  target_compile_definitions(grasp_damaged_input_tests PRIVATE
+                             GRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             GRASP_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/corrupted-failures")
+  add_dependencies(grasp_damaged_input_tests grasp)
+endif()
+# Still images (docs/render.md): the rasteriser and PNG files against expectations worked out by
+# hand, and `grasp render` itself.
+find_package(ZLIB REQUIRED)
+grasp_test(grasp_render_tests
+  render/raster_test.cpp
+  render/png_test.cpp
+  render/render_cli_test.cpp
+)
+target_link_libraries(grasp_render_tests PRIVATE grasp::render ZLIB::ZLIB)
+add_dependencies(grasp_render_tests grasp)
+# The README's pictures (docs/images/) re-rendered by scripts/render-examples and compared with
+# the committed ones; Release only, as the sanitizers slow the rendering down many times.
+if(NOT GRASP_SANITIZE AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  grasp_test(grasp_render_examples_tests render/examples_test.cpp)
+  target_link_libraries(grasp_render_examples_tests PRIVATE grasp::render)
+  target_compile_definitions(grasp_render_examples_tests PRIVATE
+                             GRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(grasp_render_examples_tests grasp)
+endif()
 
 foreach(module motion sweep plan)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
 endforeach()
+add_subdirectory(web)

@@ -6,6 +6,8 @@ add_executable(grasp
   info.cpp
   contacts.cpp
   plan.cpp
+  render.cpp
 )
 target_compile_definitions(grasp PRIVATE GRASP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(grasp PRIVATE grasp::core CLI11::CLI11 grasp_warnings)
+target_link_libraries(grasp PRIVATE grasp::core grasp::report_html grasp::render CLI11::CLI11
+                      grasp_warnings)

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,9 @@
 #include "console.h"
 #include "grasp/contact/connection_graph.h"
 #include "grasp/io/load.h"
+#include "grasp/plan/planner.h"
+#include "grasp/report/html_report.h"
+#include "grasp/report/plan_report.h"
 
 namespace grasp::cli {
 
@@ -26,6 +30,11 @@ struct InputArgs {
   std::string file;
   std::string parts = "auto";  // --parts: grasp::parse_parts_policy's spelling
   bool quiet = false;
+  std::string command_line;  // the whole command, for the HTML report's inputs (set by main)
+  // Limits of the whole run (docs/cli.md "Limits"): seconds, and an address-space size ("8G").
+  std::optional<double> timeout;
+  std::optional<std::string> max_memory;
+  bool no_isolation = false;  // read third-party formats in this process (for debugging)
 };
 
 struct InfoArgs {
@@ -44,6 +53,7 @@ struct ContactsArgs {
   InputArgs input;
   std::optional<std::string> json;  // "-" for standard output
   std::optional<std::string> dot;   // Graphviz picture of the connection graph
+  std::optional<std::string> html;  // the self-contained 3-D report (docs/report.md)
   ContactArgs contact;
 };
 
@@ -57,13 +67,50 @@ struct PlanArgs {
   ContactArgs contact;
   std::optional<std::string> json;  // "-" for standard output
   std::optional<std::string> dot;
+  std::optional<std::string> html;  // the self-contained 3-D report (docs/report.md)
   bool allow_interference = false;
   std::optional<std::string> up;  // unset: the file's up axis (glTF: +y), else +z
   std::string prefer = "reorientations";  // which AND-tree is shown (docs/planning.md)
 };
 
-// The FILE argument every command takes, and --parts (what a part is in a B-rep file).
+// A planning run as `grasp plan` makes it: the file loaded, its contacts (interference refused
+// unless --allow-interference), the plan, and the report context (which points into `analysis`,
+// hence the unique_ptr).
+struct PlanRun {
+  LoadResult loaded;
+  AssemblyAnalysis analysis;
+  PlanResult result;
+  PlanReportContext context;
+};
+// The request for these options; UsageError for a bad value (checked before the long load).
+[[nodiscard]] PlanRequest plan_request(const PlanArgs& args);
+// Loads, analyses and plans with progress lines and warnings, as `grasp plan` does; Ctrl-C stops
+// planning with a partial graph.
+[[nodiscard]] std::unique_ptr<PlanRun> run_planner(const PlanArgs& args, PlanRequest request,
+                                                   const Console& console);
+
+// `grasp render`: the input and the planning options that matter (used with --step only, which
+// plans as `grasp plan` does), and the image.
+struct RenderArgs {
+  PlanArgs plan;
+  std::string png;
+  std::optional<int> step;  // 1-based assembly step; unset: the assembled product, unplanned
+  std::string view = "iso";
+  std::string size = "800x600";
+};
+
+// The FILE argument every command takes, --parts (what a part is in a B-rep file), and the
+// run's limits (--timeout, --max-memory, --no-isolation).
 void add_input_file_option(CLI::App& command, InputArgs& input);
+// Starts the limits of the whole run: an alarm that ends the program with exit status 2 and one
+// line naming the file after --timeout seconds, and the address-space limit of --max-memory.
+// UsageError for a bad value.
+void apply_run_limits(const InputArgs& input);
+// --max-memory's value in bytes: a number with an optional K, M, G or T (powers of 1024;
+// "512M", "8G", "1.5GiB"); nullopt for anything else or a size under 64 MiB.
+[[nodiscard]] std::optional<std::size_t> parse_memory_size(const std::string& text);
+// Whether --max-memory is in force (an allocation that fails is then the input's fault).
+[[nodiscard]] bool memory_limited();
 // --tolerance, --clearance and --threads.
 void add_contact_options(CLI::App& command, ContactArgs& args);
 // The library's contact options for these arguments; UsageError for a bad value (checked before
@@ -75,13 +122,18 @@ void add_contact_options(CLI::App& command, ContactArgs& args);
 void add_info_command(CLI::App& app, InfoArgs& args);
 void add_contacts_command(CLI::App& app, ContactsArgs& args);
 void add_plan_command(CLI::App& app, PlanArgs& args);
+void add_render_command(CLI::App& app, RenderArgs& args);
 
 [[nodiscard]] int run_info(const InfoArgs& args, const Console& console);
 [[nodiscard]] int run_contacts(const ContactsArgs& args, const Console& console);
 [[nodiscard]] int run_plan(const PlanArgs& args, const Console& console);
+[[nodiscard]] int run_render(const RenderArgs& args, const Console& console);
 
 // Loads the assembly with a progress line and prints the loader's warnings.
 [[nodiscard]] LoadResult load_with_progress(const InputArgs& input, const Console& console);
+// The HTML report's inputs: the file, the command line, the program's version.
+[[nodiscard]] HtmlInputs html_inputs(const InputArgs& input);
+
 // Warns about thread declarations that matched no contact (a misplaced point, a missing hole).
 void warn_unused_threads(const Assembly& assembly, const ConnectionGraph& graph,
                          const Console& console);

@@ -25,6 +25,10 @@ void add_contacts_command(CLI::App& app, ContactsArgs& args) {
       ->type_name("OUT");
   cmd->add_option("--dot", args.dot, "Write the connection graph as Graphviz DOT to OUT")
       ->type_name("OUT");
+  cmd->add_option("--html", args.html,
+                  "Write a self-contained 3-D report of the parts and their connection graph to "
+                  "OUT (opens offline in a browser)")
+      ->type_name("OUT");
   add_contact_options(*cmd, args.contact);
   cmd->add_flag("-q,--quiet", args.input.quiet,
                 "No progress line, and no words on standard error with --json -");
@@ -51,8 +55,17 @@ int run_contacts(const ContactsArgs& args, const Console& console) {
     if (!dot_file) throw Error(*args.dot, "cannot open the DOT output file for writing");
   }
 
+  if (args.html && (args.html->empty() || *args.html == "-"))
+    throw UsageError("--html needs a file name");
+  std::ofstream html_file;
+  if (args.html) {
+    html_file.open(*args.html, std::ios::binary | std::ios::trunc);
+    if (!html_file) throw Error(*args.html, "cannot open the html output file for writing");
+  }
+
   const LoadResult loaded = load_with_progress(args.input, console);
   const Assembly& assembly = loaded.assembly;
+  std::vector<std::string> warnings = loaded.warnings;
 
   ConnectionGraph graph;
   {
@@ -66,14 +79,19 @@ int run_contacts(const ContactsArgs& args, const Console& console) {
     // still printed, but the user must know the blocking relations built on them are suspect.
     Progress progress(console);
     options.progress = [&progress](double f) { progress.update("interference", f); };
-    for (const std::string& w : guessed_thread_warnings(assembly, graph))
+    for (const std::string& w : guessed_thread_warnings(assembly, graph)) {
       console.warning(assembly.source + ": " + w);
+      warnings.push_back(assembly.source + ": " + w);
+    }
     const std::vector<Interference> found =
         unexplained_interferences(assembly, graph, find_interferences(assembly, options));
     for (const Interference& i : found) {
-      console.warning("parts '" + assembly.parts[i.a].name + "' and '" + assembly.parts[i.b].name +
-                      "' interpenetrate by about " + short_number(i.depth) +
-                      " (more than the tolerance " + short_number(graph.tolerance) + ")");
+      const std::string w = "parts '" + assembly.parts[i.a].name + "' and '" +
+                            assembly.parts[i.b].name + "' interpenetrate by about " +
+                            short_number(i.depth) + " (more than the tolerance " +
+                            short_number(graph.tolerance) + ")";
+      console.warning(w);
+      warnings.push_back(w);
     }
     // Shown as the planner would use them with --allow-interference: interference links.
     record_interferences(graph, found);
@@ -83,6 +101,12 @@ int run_contacts(const ContactsArgs& args, const Console& console) {
     write_connection_graph_dot(dot_file, assembly, graph);
     dot_file.close();
     if (!dot_file) throw Error(*args.dot, "cannot write the DOT output");
+  }
+  if (args.html) {
+    html_file << report_html(
+        contacts_report_data(assembly, graph, html_inputs(args.input), warnings));
+    html_file.close();
+    if (!html_file) throw Error(*args.html, "cannot write the html output");
   }
   if (args.json) {
     const std::string text = dump_json(connection_graph_json(assembly, graph));

@@ -5,6 +5,7 @@
 //   grasp plan FILE [--method M] [--motions translations|hybrid|rigid] [--connected|--no-connected]
 //                   [--graph full|one] [--path-planner off|ask|answers=FILE] [--tolerance L]
 //                   [--json OUT|-] [--dot OUT] [--allow-interference] [--threads N] [--quiet]
+//   grasp render FILE --png OUT [--step K] [--view V] [--size WxH] [plan options]
 //
 // Exit status: 0 success; 2 bad input or usage, with one line "grasp: error: ..." on standard
 // error; 3 a model refused as invalid because parts interpenetrate (the same one line); 1 an
@@ -59,6 +60,8 @@ int run(int argc, char** argv) {
   grasp::cli::add_contacts_command(app, contacts);
   grasp::cli::PlanArgs plan;
   grasp::cli::add_plan_command(app, plan);
+  grasp::cli::RenderArgs render;
+  grasp::cli::add_render_command(app, render);
 
   try {
     app.parse(argc, argv);
@@ -82,7 +85,15 @@ int run(int argc, char** argv) {
   }
 
   const std::string cmd = selected_command(app);
+  std::string command_line = "grasp";
+  for (int i = 1; i < argc; ++i) command_line += std::string(" ") + argv[i];
+  info.input.command_line = contacts.input.command_line = plan.input.command_line =
+      render.plan.input.command_line = command_line;
   try {
+    if (cmd == "info") grasp::cli::apply_run_limits(info.input);
+    if (cmd == "contacts") grasp::cli::apply_run_limits(contacts.input);
+    if (cmd == "plan") grasp::cli::apply_run_limits(plan.input);
+    if (cmd == "render") grasp::cli::apply_run_limits(render.plan.input);
     if (cmd == "info") {
       const grasp::cli::Console console(info.input.quiet);
       return grasp::cli::run_info(info, console);
@@ -94,6 +105,10 @@ int run(int argc, char** argv) {
     if (cmd == "plan") {
       const grasp::cli::Console console(plan.input.quiet);
       return grasp::cli::run_plan(plan, console);
+    }
+    if (cmd == "render") {
+      const grasp::cli::Console console(render.plan.input.quiet);
+      return grasp::cli::run_render(render, console);
     }
   } catch (const grasp::cli::UsageError& e) {
     return fail(kExitBadInput, "error",
@@ -111,6 +126,8 @@ int main(int argc, char** argv) {
     const bool refused = e.kind() == grasp::ErrorKind::interference;
     return fail(refused ? kExitInterference : kExitBadInput, "error", e.what());
   } catch (const std::bad_alloc&) {
+    if (grasp::cli::memory_limited())
+      return fail(kExitBadInput, "error", "the run needs more memory than --max-memory allows");
     return fail(kExitInternal, "internal error", "out of memory");
   } catch (const std::exception& e) {
     return fail(kExitInternal, "internal error", e.what());

@@ -97,6 +97,10 @@ void add_plan_command(CLI::App& app, PlanArgs& args) {
       ->type_name("OUT");
   cmd->add_option("--dot", args.dot, "Write the AND/OR graph as Graphviz DOT to OUT")
       ->type_name("OUT");
+  cmd->add_option("--html", args.html,
+                  "Write a self-contained 3-D report to OUT: the assembly, the sequence "
+                  "animated, the connection and AND/OR graphs (opens offline in a browser)")
+      ->type_name("OUT");
   cmd->add_option("--up", args.up,
                   "The world axis that points up in the words (\"from above\"): +x, -x, +y, -y, "
                   "+z, -z (default: the file's, +y for glTF/GLB, else +z)")
@@ -113,10 +117,7 @@ void add_plan_command(CLI::App& app, PlanArgs& args) {
                 "No progress line, and no words on standard error with --json -");
 }
 
-int run_plan(const PlanArgs& args, const Console& console) {
-  AnalysisOptions analysis;
-  analysis.contacts = contact_options(args.contact);
-  // Bad option values fail before the long load.
+PlanRequest plan_request(const PlanArgs& args) {
   PlanRequest request;
   request.method = parse_method(args.method);
   request.separable.motions = parse_motion_model(args.motions);
@@ -129,32 +130,34 @@ int run_plan(const PlanArgs& args, const Console& console) {
   request.decompose.connected = !args.no_connected;
   request.prefer = parse_sequence_preference(args.prefer);
   if (args.contact.tolerance) request.tolerance = *args.contact.tolerance;
-  std::optional<UpAxis> up;
   if (args.up) {
     try {
-      up = parse_up_axis(*args.up);
+      request.up = parse_up_axis(*args.up);
     } catch (const Error& e) {
       throw UsageError(std::string("--up: ") + e.what());
     }
   }
-  request.up = up;
-  Output json = open_output(args.json, true, "json");
-  Output dot = open_output(args.dot, false, "dot");
-  if (dot.to_stdout) throw UsageError("--dot needs a file name");
+  return request;
+}
 
-  const LoadResult loaded = load_with_progress(args.input, console);
-  const Assembly& assembly = loaded.assembly;
+std::unique_ptr<PlanRun> run_planner(const PlanArgs& args, PlanRequest request,
+                                     const Console& console) {
+  AnalysisOptions analysis;
+  analysis.contacts = contact_options(args.contact);
+  auto owned = std::make_unique<PlanRun>();
+  PlanRun& run = *owned;
+  run.loaded = load_with_progress(args.input, console);
+  const Assembly& assembly = run.loaded.assembly;
 
   analysis.allow_interference = args.allow_interference;
-  AssemblyAnalysis an;
   {
     Progress progress(console);
     analysis.progress = [&progress](std::string_view phase, double f) {
       progress.update(std::string(phase), f);
     };
-    an = analyse_assembly(assembly, analysis);
+    run.analysis = analyse_assembly(assembly, analysis);
   }
-  for (const std::string& w : an.warnings) console.warning(w);
+  for (const std::string& w : run.analysis.warnings) console.warning(w);
 
   std::vector<std::string> names;
   for (const Part& p : assembly.parts) names.push_back(p.name);
@@ -165,7 +168,6 @@ int run_plan(const PlanArgs& args, const Console& console) {
   request.path_planner = path_planner.get();
   g_cancel.store(false);
   request.interrupt.cancel = &g_cancel;
-  PlanResult result;
   {
     Progress progress(console);
     request.progress = [&progress](const PlanProgress& p) {
@@ -174,26 +176,49 @@ int run_plan(const PlanArgs& args, const Console& console) {
                                   " arcs, " + std::to_string(p.candidates) + " candidates tested");
     };
     auto previous = std::signal(SIGINT, on_interrupt);
-    result = plan(assembly, an.graph, request);
+    run.result = plan(assembly, run.analysis.graph, request);
     std::signal(SIGINT, previous == SIG_ERR ? SIG_DFL : previous);
   }
-  for (const std::string& w : result.warnings) console.warning(w);
-  if (result.status == ExpandStatus::interrupted)
+  for (const std::string& w : run.result.warnings) console.warning(w);
+  if (run.result.status == ExpandStatus::interrupted)
     console.warning("planning interrupted: the graph below is partial");
 
-  PlanReportContext context;
-  context.method = request.method;
-  context.motions = request.separable.motions;
-  context.contact_seconds = an.seconds;
-  context.up = up;
-  context.interferences = an.interferences;
-  context.contacts = &an.graph;
+  run.context.method = request.method;
+  run.context.motions = request.separable.motions;
+  run.context.contact_seconds = run.analysis.seconds;
+  run.context.up = request.up;
+  run.context.interferences = run.analysis.interferences;
+  run.context.contacts = &run.analysis.graph;
+  return owned;
+}
+
+int run_plan(const PlanArgs& args, const Console& console) {
+  // Bad option values fail before the long load.
+  const PlanRequest request = plan_request(args);
+  Output json = open_output(args.json, true, "json");
+  Output dot = open_output(args.dot, false, "dot");
+  if (dot.to_stdout) throw UsageError("--dot needs a file name");
+  if (args.html && *args.html == "-") throw UsageError("--html needs a file name");
+  Output html = open_output(args.html, false, "html");
+
+  const std::unique_ptr<PlanRun> owned = run_planner(args, request, console);
+  const PlanRun& run = *owned;
+  const Assembly& assembly = run.loaded.assembly;
+  const PlanResult& result = run.result;
+  const PlanReportContext& context = run.context;
   if (json.to_stdout || json.file.is_open())
     write_output(json, dump_json(plan_json(assembly, result, context)));
   if (dot.file.is_open()) {
     std::ostringstream d;
     write_plan_dot(d, assembly, result.graph);
     write_output(dot, d.str());
+  }
+  if (html.file.is_open()) {
+    std::vector<std::string> warnings = run.loaded.warnings;
+    warnings.insert(warnings.end(), run.analysis.warnings.begin(), run.analysis.warnings.end());
+    warnings.insert(warnings.end(), result.warnings.begin(), result.warnings.end());
+    write_output(html, report_html(plan_report_data(assembly, result, context,
+                                                    html_inputs(args.input), warnings)));
   }
   std::ostringstream words;
   write_plan_text(words, assembly, result, context);

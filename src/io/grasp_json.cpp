@@ -138,7 +138,15 @@ Pose placement(const json& obj, const Where& w) {
   return Pose::from_translation_axis_angle(t, axis.normalized(), angle);
 }
 
-CsgNode csg_node(const json& v, const Where& w) {
+// Booleans nest at most this deep: the tree is built, meshed and freed recursively, and a
+// damaged or generated file must not exhaust the stack (docs/robustness.md).
+constexpr int kMaxCsgDepth = 200;
+
+CsgNode csg_node(const json& v, const Where& w, int depth = 0) {
+  if (depth > kMaxCsgDepth) {
+    w.fail("the shape's unions, differences and intersections nest more than " +
+           std::to_string(kMaxCsgDepth) + " deep");
+  }
   if (!v.is_object()) w.fail("expected a shape object, got " + type_name(v));
   const std::string type = string(required(v, "type", w), w.at("type"));
   CsgNode node;
@@ -217,7 +225,7 @@ CsgNode csg_node(const json& v, const Where& w) {
     const json& of = array(required(v, "of", w), w.at("of"));
     if (of.empty()) w.at("of").fail("a " + type + " needs at least one shape");
     for (std::size_t i = 0; i < of.size(); ++i)
-      node.children.push_back(csg_node(of[i], w.at("of").at(i)));
+      node.children.push_back(csg_node(of[i], w.at("of").at(i), depth + 1));
   } else {
     w.fail("unknown primitive '" + type +
            "' (expected box, cylinder, cone, sphere, torus, extrusion, revolve, union, difference, "
@@ -250,6 +258,22 @@ std::string parse_reason(const std::string& what) {
   const std::size_t bracket = what.find("] ");
   return bracket == std::string::npos ? what : what.substr(bracket + 2);
 }
+
+// nlohmann's DOM builder, which also remembers where the parser gave up: it reports a number
+// that overflows a double (error 406) as an out_of_range exception without a position.
+class PositionedDomParser : public nlohmann::detail::json_sax_dom_parser<json> {
+ public:
+  explicit PositionedDomParser(json& root) : json_sax_dom_parser(root, true) {}
+
+  template <class Exception>
+  bool parse_error(std::size_t position, const std::string& token, const Exception& ex) {
+    // `position` counts the characters read, the token's last one included.
+    token_start = position >= token.size() ? position - token.size() + 1 : 1;
+    return json_sax_dom_parser::parse_error(position, token, ex);
+  }
+
+  std::size_t token_start = 0;  // 1-based, as nlohmann's parse_error::byte
+};
 
 void place_part(Part& part, const Pose& pose) {
   if (pose.is_identity()) return;
@@ -297,10 +321,14 @@ LoadResult read_grasp_json(const std::filesystem::path& path, const LoadOptions&
   const std::string text = buffer.str();
 
   json doc;
+  PositionedDomParser parser(doc);
   try {
-    doc = json::parse(text);
+    json::sax_parse(text, &parser);
   } catch (const json::parse_error& e) {
     throw Error(file, line_column(text, e.byte) + ": syntax error: " + parse_reason(e.what()));
+  } catch (const json::out_of_range& e) {
+    // A number too large for a double (`1e400`): the position is where its token starts.
+    throw Error(file, line_column(text, parser.token_start) + ": " + parse_reason(e.what()));
   }
 
   if (json_depth >= kMaxJsonDepth) {

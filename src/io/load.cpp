@@ -48,10 +48,26 @@ const std::vector<std::string>& supported_extensions() {
   return extensions;
 }
 
+std::string isolated_reader_name(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return "the mesh reader (Assimp)";
+  const std::string name = lower(path.filename().string());
+  if (ends_with(name, ".grasp.json")) return "the .grasp.json reader (OpenCASCADE for its solids)";
+  if (ends_with(name, ".step") || ends_with(name, ".stp")) return "the STEP reader (OpenCASCADE)";
+  if (ends_with(name, ".iges") || ends_with(name, ".igs")) return "the IGES reader (OpenCASCADE)";
+  if (ends_with(name, ".brep")) return "the BREP reader (OpenCASCADE)";
+  if (ends_with(name, ".stl")) return "the STL reader (Assimp)";
+  if (ends_with(name, ".ply")) return "the PLY reader (Assimp)";
+  if (ends_with(name, ".gltf") || ends_with(name, ".glb")) return "the glTF reader (Assimp)";
+  return {};  // OBJ (our own reader), or an unknown type refused below
+}
+
 LoadResult load_assembly(const std::filesystem::path& path, const LoadOptions& options) {
   const std::string file = path.string();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw Error(file, "no such file or directory");
+  if (options.isolation.enabled && !isolated_reader_name(path).empty())
+    return detail::load_isolated(path, options);
   if (std::filesystem::is_directory(path, ec)) return detail::read_mesh_directory(path, options);
   const std::string name = lower(path.filename().string());
   if (ends_with(name, ".grasp.json")) return detail::read_grasp_json(path, options);

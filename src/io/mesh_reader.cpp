@@ -32,6 +32,7 @@
 #include "grasp/io/load.h"
 #include "grasp/model/error.h"
 #include "io/detail/mesh_repair.h"
+#include "io/detail/precheck.h"
 #include "io/detail/readers.h"
 
 namespace grasp::detail {
@@ -374,7 +375,8 @@ Affine to_affine(const aiMatrix4x4& m) {
   return a;
 }
 
-void append_mesh(const aiMesh& mesh, const Affine& world, TriangleMesh& out) {
+void append_mesh(const aiMesh& mesh, const Affine& world, const std::string& file,
+                 TriangleMesh& out) {
   const int base = static_cast<int>(out.vertices.size());
   for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
     out.vertices.push_back(world.linear * widen(mesh.mVertices[i]) + world.translation);
@@ -384,6 +386,13 @@ void append_mesh(const aiMesh& mesh, const Affine& world, TriangleMesh& out) {
   for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
     const aiFace& face = mesh.mFaces[f];
     if (face.mNumIndices != 3) continue;  // points and lines have no area
+    for (unsigned k = 0; k < 3; ++k) {
+      if (face.mIndices[k] >= mesh.mNumVertices) {
+        throw Error(file, "face " + std::to_string(f) + " of mesh '" + mesh.mName.C_Str() +
+                              "' refers to vertex " + std::to_string(face.mIndices[k]) +
+                              " of " + std::to_string(mesh.mNumVertices));
+      }
+    }
     std::array<int, 3> tri = {base + static_cast<int>(face.mIndices[0]),
                               base + static_cast<int>(face.mIndices[1]),
                               base + static_cast<int>(face.mIndices[2])};
@@ -399,8 +408,19 @@ bool is_generated_name(const std::string& name) {
 }
 
 void collect_nodes(const aiScene& scene, const aiNode& node, const Affine& parent,
-                   const std::string& stem, std::vector<RawPart>& parts) {
+                   const std::string& stem, const std::string& file, std::vector<RawPart>& parts,
+                   int depth = 0) {
+  // A node tree deeper than any CAD export's, from a damaged file, must not exhaust the stack.
+  constexpr int kMaxNodeDepth = 256;
+  if (depth > kMaxNodeDepth)
+    throw Error(file, "the scene's nodes nest more than " + std::to_string(kMaxNodeDepth) + " deep");
   const Affine world = parent.then_inner(to_affine(node.mTransformation));
+  for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+    if (node.mMeshes[i] >= scene.mNumMeshes)
+      throw Error(file, "node '" + std::string(node.mName.C_Str()) + "' refers to mesh " +
+                            std::to_string(node.mMeshes[i]) + " of " +
+                            std::to_string(scene.mNumMeshes));
+  }
   if (node.mNumMeshes > 0) {
     RawPart part;
     part.name = node.mName.C_Str();
@@ -409,12 +429,12 @@ void collect_nodes(const aiScene& scene, const aiNode& node, const Affine& paren
     }
     if (part.name.empty()) part.name = stem;
     for (unsigned i = 0; i < node.mNumMeshes; ++i) {
-      append_mesh(*scene.mMeshes[node.mMeshes[i]], world, part.mesh);
+      append_mesh(*scene.mMeshes[node.mMeshes[i]], world, file, part.mesh);
     }
     if (!part.mesh.triangles.empty()) parts.push_back(std::move(part));
   }
   for (unsigned i = 0; i < node.mNumChildren; ++i) {
-    collect_nodes(scene, *node.mChildren[i], world, stem, parts);
+    collect_nodes(scene, *node.mChildren[i], world, stem, file, parts, depth + 1);
   }
 }
 
@@ -422,6 +442,16 @@ std::vector<RawPart> read_with_assimp(const fs::path& path) {
   const std::string file = path.string();
   const std::string ext = lower(path.extension().string());
   const std::string stem = path.stem().string();
+  if (ext == ".ply") {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(file, "cannot open the file for reading");
+    std::string head(64 * 1024, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(path, ec);
+    check_ply_header(head, ec ? head.size() : size, file);
+  }
   Assimp::Importer importer;
   // No step that merges nodes or pre-transforms vertices: the node tree carries the parts.
   const aiScene* scene =
@@ -433,7 +463,7 @@ std::vector<RawPart> read_with_assimp(const fs::path& path) {
     throw Error(file, "no meshes in the file");
   }
   std::vector<RawPart> parts;
-  collect_nodes(*scene, *scene->mRootNode, Affine{}, stem, parts);
+  collect_nodes(*scene, *scene->mRootNode, Affine{}, stem, file, parts);
   if (parts.empty()) throw Error(file, "no triangles in the file");
   if (ext == ".stl") {
     // An STL file is one part whatever its solids are called.

@@ -26,6 +26,8 @@
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <numeric>
 #include <optional>
 #include <regex>
@@ -35,6 +37,7 @@
 
 #include "grasp/model/error.h"
 #include "io/detail/occt_shape.h"
+#include "io/detail/precheck.h"
 #include "io/detail/readers.h"
 
 namespace grasp::detail {
@@ -180,6 +183,11 @@ std::vector<NamedShape> read_iges(const std::filesystem::path& path, const std::
 
 std::vector<NamedShape> read_brep(const std::filesystem::path& path, const std::string& file,
                                   const std::string& stem) {
+  {
+    std::ifstream in(path, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    check_brep_text(text, file);
+  }
   TopoDS_Shape shape;
   BRep_Builder builder;
   try {

@@ -768,6 +768,74 @@ TEST(CliPlan, DotPictureHasABoxPerNodeAndADotPerArc) {
   EXPECT_EQ(text.back(), '\n');
 }
 
+// The data element of an HTML report, parsed ("<\/" is JSON's "\/").
+nlohmann::json report_data(const std::string& page) {
+  const std::string open = "<script type=\"application/json\" id=\"grasp-data\">";
+  const std::size_t begin = page.find(open);
+  EXPECT_NE(begin, std::string::npos);
+  if (begin == std::string::npos) return {};
+  const std::size_t from = begin + open.size();
+  const std::size_t end = page.find("</script>", from);
+  return nlohmann::json::parse(page.substr(from, end - from));
+}
+
+// --html writes one page holding the same plan as --json, the crate's four steps in assembly
+// order (the reverse of the JSON's sequence) with their words, and the script; no network
+// address appears in it (it must open offline).
+TEST(CliPlan, HtmlReportHoldsThePlanAndTheSteps) {
+  const TempDir dir("grasp_cli_test");
+  const std::string html = (dir.path() / "crate.html").string();
+  const std::string json = (dir.path() / "crate.json").string();
+  const RunResult r = run_cli({"plan", crate(), "--html", html, "--json", json, "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string page = read_bytes(html);
+  EXPECT_EQ(page.rfind("<!doctype html>", 0), 0U);
+  // No address to load from: only the XML namespace names of the DOM (w3.org) look like one.
+  const std::string addresses =
+      std::regex_replace(page, std::regex("http://www\\.w3\\.org/[0-9]{4}/[a-z]+"), "");
+  EXPECT_EQ(addresses.find("https://"), std::string::npos);
+  EXPECT_EQ(addresses.find("http://"), std::string::npos);
+  EXPECT_EQ(page.find("<script src"), std::string::npos);
+  EXPECT_EQ(page.find("<link"), std::string::npos);
+  const nlohmann::json d = report_data(page);
+  nlohmann::json plan = nlohmann::json::parse(read_bytes(json));
+  EXPECT_EQ(d["kind"], "plan");
+  EXPECT_EQ(d["inputs"]["command"].get<std::string>().rfind("grasp plan ", 0), 0U);
+  nlohmann::json embedded = d["plan"];
+  embedded.erase("stats");
+  plan.erase("stats");
+  EXPECT_EQ(embedded, plan);
+  const auto& steps = d["animation"]["steps"];
+  ASSERT_EQ(steps.size(), 4U);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(steps[k]["moving"], plan["sequence"][3 - k]["moving"]) << k;
+    EXPECT_EQ(steps[k]["operation"], 3 - k);
+  }
+  // The words of README's crate sequence, step by step.
+  EXPECT_EQ(steps[0]["words"].get<std::string>().rfind("Add cargo to box", 0), 0U);
+  EXPECT_EQ(steps[3]["words"].get<std::string>().rfind("Screw screw2 into box and lid", 0), 0U);
+  EXPECT_EQ(d["parts"].size(), 5U);
+}
+
+TEST(CliContacts, HtmlReportHoldsTheConnectionGraph) {
+  const TempDir dir("grasp_cli_test");
+  const std::string html = (dir.path() / "crate.html").string();
+  const RunResult r = run_cli({"contacts", crate(), "--html", html, "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json d = report_data(read_bytes(html));
+  EXPECT_EQ(d["kind"], "contacts");
+  EXPECT_TRUE(d["plan"].is_null());
+  EXPECT_EQ(d["contacts"]["parts"].size(), 5U);
+  EXPECT_FALSE(d["contacts"]["links"].empty());
+}
+
+TEST(CliPlan, HtmlNeedsAWritableFile) {
+  expect_bad_input(run_cli({"plan", crate(), "--html", "-"}), {"--html"});
+  expect_bad_input(run_cli({"contacts", crate(), "--html", "-"}), {"--html"});
+  expect_bad_input(run_cli({"plan", crate(), "--html", "/nonexistent-dir/r.html"}),
+                   {"/nonexistent-dir/r.html"});
+}
+
 // Recorded answers: the cargo, locally free in {box, cargo, lid} but swept into the lid, is
 // declared movable: one node ({box, lid}) and two arcs more, 4 trees (see
 // tests/plan/geometric_plan_test.cpp for the derivation).

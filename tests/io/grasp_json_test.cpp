@@ -578,7 +578,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"unknown_field.grasp.json", "part 'a': unknown field 'centre'"},
         BadCase{"bad_boolean.grasp.json",
                 "part 'gone': Boolean difference yields no solid at /parts/0/shape"},
-        BadCase{"garbage_ref.grasp.json", "part 'g': cannot load file '../occt/garbage.step'"}));
+        BadCase{"garbage_ref.grasp.json", "part 'g': cannot load file '../occt/garbage.step'"},
+        // Line 3 is `  "parts": [{"name": "a", "shape": {"type": "box", "size": [1, 101e308, 1]}}]`:
+        // the number starts at column 64. Found by the fuzzer; it was an "internal error" (exit 1).
+        BadCase{"number_overflow.grasp.json",
+                "line 3, column 64: number overflow parsing '101e308'"},
+        // 300 unions, one inside the other, around a box: the bound is 200.
+        BadCase{"deep_csg.grasp.json",
+                "part 'onion': the shape's unions, differences and intersections nest more than "
+                "200 deep at /parts/0/shape/of/0/of/0"}));
 
 }  // namespace
 }  // namespace grasp

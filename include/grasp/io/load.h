@@ -11,6 +11,7 @@
 // Bad input throws grasp::Error naming the file (and the part, line and column where known).
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -47,6 +48,18 @@ struct LoadOptions {
   double angular_deflection = 0.35;
   // Called now and then during long loads with a short description and a fraction in [0, 1].
   std::function<void(const std::string& stage, double fraction)> progress;
+  // Run the readers we did not write (OpenCASCADE: STEP, IGES, BREP and the CSG of .grasp.json;
+  // Assimp: STL, PLY, glTF, GLB and directories of them) in a child process, so that a crash, a
+  // hang or a runaway allocation inside them becomes a grasp::Error naming the file and the
+  // reader (docs/robustness.md). POSIX fork: call it before the program starts threads. OBJ is
+  // our own reader and is never isolated.
+  struct Isolation {
+    bool enabled = false;
+    // Time limit of the child; 0: 60 s plus 10 s per MB of input.
+    double seconds = 0.0;
+    // Address-space limit of the child in bytes; 0: none beyond the machine's.
+    std::size_t memory_bytes = 0;
+  } isolation;
 };
 
 struct LoadResult {
@@ -56,6 +69,9 @@ struct LoadResult {
 
 [[nodiscard]] LoadResult load_assembly(const std::filesystem::path& path,
                                        const LoadOptions& options = {});
+// Whether load_assembly isolates this path's reader when options.isolation.enabled, and the
+// reader's name for messages ("the STEP reader (OpenCASCADE)"); empty for our own readers.
+[[nodiscard]] std::string isolated_reader_name(const std::filesystem::path& path);
 
 // The extensions load_assembly understands, lower case with the dot (".step", ".grasp.json").
 [[nodiscard]] const std::vector<std::string>& supported_extensions();

@@ -26,6 +26,10 @@ namespace grasp::detail {
 // GRASP's assembly description (.grasp.json, docs/grasp-json.md).
 [[nodiscard]] LoadResult read_grasp_json(const std::filesystem::path& path, const LoadOptions& options);
 
+// load_assembly(path, options) in a forked child (LoadOptions::isolation): io/isolated_load.cpp.
+[[nodiscard]] LoadResult load_isolated(const std::filesystem::path& path,
+                                       const LoadOptions& options);
+
 // One part's exact solid, for writers: `shape` in the part's own frame (its CSG tree built, the
 // tree's own placements included), `pose` placing it in the assembly. Parts whose `key`s are
 // equal have identical trees (the same file and the same JSON), so a writer may store one
