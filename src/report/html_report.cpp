@@ -19,14 +19,9 @@ namespace {
 
 using nlohmann::ordered_json;
 using report_detail::direction;
+using report_detail::indices;
 using report_detail::number;
 using report_detail::vec;
-
-ordered_json indices(const PartSet& s) {
-  ordered_json j = ordered_json::array();
-  s.for_each([&](int i) { j.push_back(i); });
-  return j;
-}
 
 std::string hex_colour(int index) {
   // The palette of the still images (docs/render.md, "Colours"): a part looks the same in both.

@@ -18,18 +18,13 @@ namespace {
 
 using ordered_json = nlohmann::ordered_json;
 using report_detail::direction;
+using report_detail::indices;
 using report_detail::number;
 using report_detail::output_scale;
 using report_detail::people_number;
 using report_detail::people_seconds;
 using report_detail::people_vec;
 using report_detail::vec;
-
-ordered_json indices(const PartSet& s) {
-  ordered_json j = ordered_json::array();
-  for (int i : s.members()) j.push_back(i);
-  return j;
-}
 
 // "a", "a and b", "a, b and c".
 std::string names(const Assembly& a, const PartSet& s) {

@@ -80,4 +80,10 @@ std::string people_seconds(double seconds) {
   return people_number(seconds, seconds) + " s";
 }
 
+nlohmann::ordered_json indices(const PartSet& s) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  for (int i : s.members()) j.push_back(i);
+  return j;
+}
+
 }  // namespace grasp::report_detail

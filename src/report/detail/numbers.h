@@ -7,6 +7,7 @@
 
 #include "grasp/geom/types.h"
 #include "grasp/model/assembly.h"
+#include "grasp/model/part_set.h"
 
 namespace grasp::report_detail {
 
@@ -31,5 +32,8 @@ namespace grasp::report_detail {
 [[nodiscard]] std::string people_vec(const Vec3& v, double scale);  // "(12.3, 0, 5)"
 // A duration: "69.8 ms" below a second, else "1.23 s".
 [[nodiscard]] std::string people_seconds(double seconds);
+
+// A set of parts as the JSON array of its indices, ascending.
+[[nodiscard]] nlohmann::ordered_json indices(const PartSet& s);
 
 }  // namespace grasp::report_detail
