@@ -1,12 +1,15 @@
 // Damaged input through the CLI (docs/robustness.md): every file that once crashed or hung a
 // reader (tests/data/damaged/) must end in exit status 2 with one line naming the file, and
 // corrupted copies of every bundled example — truncated at 10 random points, and 100 copies with
-// random bytes changed — must each end in exit 0 or 2 within 10 s. A copy that does not is kept
+// random bytes changed (fewer in CI: GRASP_CORRUPTED_COPIES below) — must each end in exit 0 or 2
+// within 10 s. A copy that does not is kept
 // in the build tree (its path is in the failure) for `grasp info` by hand.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -94,8 +97,18 @@ struct Job {
   std::string bytes;
 };
 
+// How many corrupted copies of each file: GRASP_CORRUPTED_COPIES="T,F" (T truncated, F with
+// changed bytes), by default 10 and 100. scripts/test, which CI runs, asks for 3 and 20 to keep the
+// run within its time; the full count is run by hand (docs/robustness.md).
+std::pair<int, int> copies_per_file() {
+  const char* env = std::getenv("GRASP_CORRUPTED_COPIES");
+  int t = 10, f = 100;
+  if (env != nullptr && std::sscanf(env, "%d,%d", &t, &f) != 2) t = 10, f = 100;
+  return {std::max(t, 0), std::max(f, 0)};
+}
+
 TEST(CorruptedExamples, EndInExitZeroOrTwoWithinTenSeconds) {
-  constexpr int kTruncations = 10, kFlips = 100;
+  const auto [kTruncations, kFlips] = copies_per_file();
   constexpr double kLimitSeconds = 10.0;
   const fs::path examples = fs::path(GRASP_SOURCE_DIR) / "data" / "assemblies";
   const std::vector<fs::path> sources = files_in(examples, {".grasp.json", ".step", ".obj"});
