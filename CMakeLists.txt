@@ -20,6 +20,7 @@ option(GRASP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRASP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GRASP_WERROR "Treat warnings as errors (the project's own CI)" OFF)
+option(GRASP_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (Clang; scripts/fuzz)" OFF)
 
 find_program(GRASP_CCACHE ccache)
 if(GRASP_CCACHE)
@@ -30,7 +31,9 @@ endif()
 add_compile_options(-ffp-contract=off)
 
 add_library(grasp_warnings INTERFACE)
-target_compile_options(grasp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
+# A local that hides another local: GCC's -Wshadow=local, Clang's nearest (the fuzz build).
+target_compile_options(grasp_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<IF:$<CXX_COMPILER_ID:GNU>,-Wshadow=local,-Wshadow-uncaptured-local>
                        -Wno-deprecated-declarations $<$<BOOL:${GRASP_WERROR}>:-Werror>)
 # GCC 12 warns falsely about std::string copies at -O3 (GCC bug 105329, -Wrestrict).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -45,6 +48,14 @@ if(GRASP_SANITIZE)
   endif()
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(GRASP_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GRASP_BUILD_FUZZERS needs Clang (libFuzzer): configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++-14, as scripts/fuzz does")
+  endif()
+  # Coverage for libFuzzer in every library; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -68,4 +79,8 @@ endif()
 if(GRASP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(GRASP_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

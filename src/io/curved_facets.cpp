@@ -201,7 +201,10 @@ AngularRange vertex_angles(const TriangleMesh& mesh, const Group& g, const Vec3&
 // Axisymmetric fit: a cylinder (cone = false) or a cone about the axis direction `a`.
 std::optional<Fit> fit_axisymmetric(const TriangleMesh& mesh, const Group& g, const Normals& nm,
                                     Vec3 a, bool cone) {
-  const auto [u1, u2] = plane_frame(a);
+  // Named, not a structured binding: the lambdas below capture them (Clang 14 cannot capture
+  // bindings).
+  const auto frame = plane_frame(a);
+  const Vec3 u1 = frame.first, u2 = frame.second;
   const std::size_t nv = g.vertices.size();
   std::vector<Vec2> q(nv);
   std::vector<double> t(nv);

@@ -67,6 +67,11 @@ void send(int fd, Frame type, const std::string& payload) {
   // The child dies with its parent, and prints nothing: what the readers print is noise to the
   // user, and standard output may be the user's JSON.
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  // A crash ends the child by its signal: not through handlers inherited from the parent (a
+  // fuzzer's, which would report the parent's input as the culprit) and without a core file.
+  for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
+  const rlimit no_core{0, 0};
+  ::setrlimit(RLIMIT_CORE, &no_core);
   const int null = ::open("/dev/null", O_WRONLY);
   if (null >= 0) {
     ::dup2(null, STDOUT_FILENO);
