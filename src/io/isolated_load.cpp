@@ -80,6 +80,13 @@ void send(int fd, Frame type, const std::string& payload) {
   }
 #ifndef GRASP_ASAN
   // (AddressSanitizer reserves terabytes of address space: no limit can be set under it.)
+  // Without --max-memory, the machine's physical memory: a reader that believes a damaged count
+  // fails its allocation instead of driving the machine into swap.
+  if (memory_bytes == 0) {
+    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+    if (pages > 0 && page > 0)
+      memory_bytes = static_cast<std::size_t>(pages) * static_cast<std::size_t>(page);
+  }
   if (memory_bytes > 0) {
     const rlimit limit{memory_bytes, memory_bytes};
     ::setrlimit(RLIMIT_AS, &limit);

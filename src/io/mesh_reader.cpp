@@ -442,7 +442,7 @@ std::vector<RawPart> read_with_assimp(const fs::path& path) {
   const std::string file = path.string();
   const std::string ext = lower(path.extension().string());
   const std::string stem = path.stem().string();
-  if (ext == ".ply") {
+  if (ext == ".ply" || ext == ".glb") {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(file, "cannot open the file for reading");
     std::string head(64 * 1024, '\0');
@@ -450,7 +450,8 @@ std::vector<RawPart> read_with_assimp(const fs::path& path) {
     head.resize(static_cast<std::size_t>(in.gcount()));
     std::error_code ec;
     const std::uintmax_t size = fs::file_size(path, ec);
-    check_ply_header(head, ec ? head.size() : size, file);
+    if (ext == ".ply") check_ply_header(head, ec ? head.size() : size, file);
+    if (ext == ".glb") check_glb_header(head, ec ? head.size() : size, file);
   }
   Assimp::Importer importer;
   // No step that merges nodes or pre-transforms vertices: the node tree carries the parts.

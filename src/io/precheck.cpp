@@ -130,6 +130,32 @@ void check_ply_header(std::string_view start, std::uintmax_t file_size, const st
   }
 }
 
+void check_glb_header(std::string_view start, std::uintmax_t file_size, const std::string& file) {
+  const auto word = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(start[at + k]);
+    return v;
+  };
+  const auto fail = [&](const std::string& what) {
+    throw Error(file, "damaged GLB file: " + what + " (is the file truncated?)");
+  };
+  if (start.size() < 20 || file_size < 20) fail("shorter than its 20-byte header");
+  if (start.substr(0, 4) != "glTF") fail("it does not start with 'glTF'");
+  const std::uint32_t version = word(4);
+  const std::uint64_t length = word(8), first = word(12);
+  if (version != 1 && version != 2)
+    throw Error(file, "GLB version " + std::to_string(version) + " (GRASP reads 1 and 2)");
+  if (length > file_size)
+    fail("its header gives a length of " + std::to_string(length) + " bytes, the file has " +
+         std::to_string(file_size));
+  // Version 1: the content's length at byte 12, the content after the 20-byte header.
+  // Version 2: chunks of (length, type, data) from byte 12; the first is the JSON.
+  if (20 + first > file_size)
+    fail(std::string(version == 1 ? "its content" : "its JSON chunk") + " claims " +
+         std::to_string(first) + " bytes, more than the " + std::to_string(file_size - 20) +
+         " after the header");
+}
+
 void check_brep_text(std::string_view text, const std::string& file) {
   // Text BREP files start with "DBRep_DrawableShape" or "CASCADE Topology V<n>".
   const std::string_view head = text.substr(0, 256);

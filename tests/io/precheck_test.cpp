@@ -91,6 +91,49 @@ TEST(PlyHeader, RefusesCountsTheFileCannotHold) {
             "");
 }
 
+std::string glb_message(const std::string& bytes, std::uintmax_t size) {
+  try {
+    check_glb_header(bytes, size, "m.glb");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return {};
+}
+
+std::string le32(std::uint32_t v) {
+  std::string s(4, '\0');
+  for (int k = 0; k < 4; ++k) s[k] = static_cast<char>((v >> (8 * k)) & 0xff);
+  return s;
+}
+
+TEST(GlbHeader, ChunkLengthsMustLieWithinTheFile) {
+  // A version-2 file of 40 bytes: the 12-byte header, a JSON chunk of 8 bytes ("{}" padded), and
+  // a BIN chunk of 12 bytes.
+  const std::string json = "{}      ";
+  const std::string file = "glTF" + le32(2) + le32(40) + le32(8) + "JSON" + json + le32(4) +
+                           std::string("BIN\0", 4) + "abcd";
+  ASSERT_EQ(file.size(), 40u);
+  EXPECT_EQ(glb_message(file, file.size()), "");
+  // The fuzzer's finding (tests/data/damaged/cube-json-chunk-claims-3gb-oom.glb): a JSON chunk
+  // claiming 3 053 453 800 bytes in a file of 628, which Assimp allocated.
+  std::string claims = file;
+  claims.replace(12, 4, le32(3053453800u));
+  EXPECT_NE(glb_message(claims, claims.size())
+                .find("its JSON chunk claims 3053453800 bytes, more than the 20 after the header"),
+            std::string::npos)
+      << glb_message(claims, claims.size());
+  EXPECT_NE(glb_message(file, 39).find("length of 40 bytes, the file has 39"), std::string::npos);
+  EXPECT_NE(glb_message(file.substr(0, 12), 12).find("shorter than its 20-byte header"),
+            std::string::npos);
+  std::string v3 = file;
+  v3.replace(4, 4, le32(3));
+  EXPECT_NE(glb_message(v3, v3.size()).find("GLB version 3"), std::string::npos);
+  std::string magic = file;
+  magic[0] = 'x';
+  EXPECT_NE(glb_message(magic, magic.size()).find("does not start with 'glTF'"),
+            std::string::npos);
+}
+
 std::string brep_message(const std::string& text) {
   try {
     check_brep_text(text, "s.brep");

@@ -57,7 +57,7 @@ struct LoadOptions {
     bool enabled = false;
     // Time limit of the child; 0: 60 s plus 10 s per MB of input.
     double seconds = 0.0;
-    // Address-space limit of the child in bytes; 0: none beyond the machine's.
+    // Address-space limit of the child in bytes; 0: the machine's physical memory.
     std::size_t memory_bytes = 0;
   } isolation;
 };

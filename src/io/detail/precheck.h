@@ -23,4 +23,10 @@ void check_brep_text(std::string_view text, const std::string& file);
 // property. Throws grasp::Error(file, ...) naming the line.
 void check_ply_header(std::string_view start, std::uintmax_t file_size, const std::string& file);
 
+// A GLB file's header and chunk lengths, checked before Assimp reads the file: Assimp allocates
+// what a chunk's length claims (a 628-byte file claiming a 3 GB JSON chunk took 3 GB and 32 s).
+// `start` is the file's first bytes (at least 20), `file_size` its size. Every length must lie
+// within the file; throws grasp::Error(file, ...) naming the field.
+void check_glb_header(std::string_view start, std::uintmax_t file_size, const std::string& file);
+
 }  // namespace grasp::detail
