@@ -14,3 +14,28 @@ endforeach()
 add_executable(grasp_fuzz_pipeline pipeline_fuzzer.cpp)
 target_link_libraries(grasp_fuzz_pipeline PRIVATE grasp::core grasp_warnings)
 target_link_options(grasp_fuzz_pipeline PRIVATE -fsanitize=fuzzer)
+
+# The short fuzz runs of the test suite (label "fuzz"; docs/robustness.md): each target for
+# GRASP_FUZZ_SECONDS on the seeds written from the committed test data by fuzz/make_seeds.py
+# (the fixture), new inputs into a working corpus under the build tree. A crash, a sanitizer
+# report, an input slower than 5 s or an allocation over 2 GiB fails the test and leaves the
+# input in fuzz-findings/<target>/. Long runs: scripts/fuzz.
+if(GRASP_BUILD_TESTS)
+  set(GRASP_FUZZ_SECONDS 15 CACHE STRING "Seconds per target of the test suite's fuzz runs")
+  set(seeds "${CMAKE_BINARY_DIR}/fuzz-seeds")
+  add_test(NAME fuzz.seeds COMMAND ${GRASP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.py
+                                   ${seeds} --work ${CMAKE_BINARY_DIR}/fuzz-corpus
+                                   --findings ${CMAKE_BINARY_DIR}/fuzz-findings)
+  set_tests_properties(fuzz.seeds PROPERTIES FIXTURES_SETUP fuzz_seeds LABELS fuzz)
+  foreach(target IN LISTS GRASP_FUZZ_FORMATS ITEMS pipeline)
+    add_test(NAME fuzz.${target}
+             COMMAND grasp_fuzz_${target} ${CMAKE_BINARY_DIR}/fuzz-corpus/${target}
+                     ${seeds}/${target} -max_total_time=${GRASP_FUZZ_SECONDS} -timeout=5
+                     -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=65536
+                     -print_final_stats=1
+                     -artifact_prefix=${CMAKE_BINARY_DIR}/fuzz-findings/${target}/)
+    set_tests_properties(fuzz.${target} PROPERTIES
+      FIXTURES_REQUIRED fuzz_seeds LABELS fuzz TIMEOUT 300
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1:handle_abort=1")
+  endforeach()
+endif()

@@ -5,15 +5,18 @@ files are kept crashes), and for the binary formats the test data lacks — bina
 GLB — a unit cube written here. scripts/fuzz runs it; the seeds are not committed twice.
 
     python3 fuzz/make_seeds.py OUT_DIR        # rewrites OUT_DIR/<target>/
+    python3 fuzz/make_seeds.py OUT_DIR --work WORK --findings FINDINGS
+        # also makes the (emptied) working corpus and findings directories of every target,
+        # as the test suite's short fuzz runs need them
 """
+import argparse
 import json
 import pathlib
 import shutil
 import struct
-import sys
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-CORPUS = pathlib.Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT / "build-fuzz" / "seeds"
+CORPUS = ROOT / "build-fuzz" / "seeds"
 LIMIT = 64 * 1024
 FORMATS = {
     "obj": [".obj"], "stl": [".stl"], "ply": [".ply"], "gltf": [".gltf"], "glb": [".glb"],
@@ -78,6 +81,13 @@ def glb():
 
 
 def main():
+    global CORPUS
+    parser = argparse.ArgumentParser()
+    parser.add_argument("out", nargs="?", type=pathlib.Path, default=CORPUS)
+    parser.add_argument("--work", type=pathlib.Path)
+    parser.add_argument("--findings", type=pathlib.Path)
+    args = parser.parse_args()
+    CORPUS = args.out
     if CORPUS.exists():
         shutil.rmtree(CORPUS)
     for fmt in FORMATS:
@@ -100,6 +110,13 @@ def main():
     for path in sorted((CORPUS / "obj").iterdir()):
         if path.stat().st_size <= 16 * 1024:
             shutil.copyfile(path, pipeline / path.name)
+    for extra in (args.work, args.findings):
+        if extra is None:
+            continue
+        if extra.exists():
+            shutil.rmtree(extra)
+        for fmt in list(FORMATS) + ["pipeline"]:
+            (extra / fmt).mkdir(parents=True)
     for fmt in list(FORMATS) + ["pipeline"]:
         print(f"{fmt}: {len(list((CORPUS / fmt).iterdir()))} seeds")
 

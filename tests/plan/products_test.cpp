@@ -265,8 +265,11 @@ TEST(ProductsTest, DoorbellCoresNeedTheArmatureOff) {
                    {"base plate", "yoke", "bobbin 1", "bobbin 2", "core 1", "core 2",
                     "armature bracket", "armature spring", "armature", "spring screw", "hammer"}));
   EXPECT_EQ(p.counts(), "63 nodes, 150 arcs, 5760 trees");
-  for (const auto& [core, bobbin, all] :
+  for (const auto& [core_name, bobbin_name, all] :
        {std::tuple{"core 1", "bobbin 1", 22}, std::tuple{"core 2", "bobbin 2", 20}}) {
+    // (named copies: a lambda may not capture a structured binding before C++20's P1091 in Clang)
+    const char* const core = core_name;
+    const char* const bobbin = bobbin_name;
     auto off = [&](int i) { return p.separates(i, core, "base plate"); };
     EXPECT_EQ(p.count([&](int i) { return off(i) && p.in_still(i, "armature"); }), 0) << core;
     EXPECT_EQ(p.count(off), all) << core;

@@ -79,19 +79,19 @@ TEST(HtmlReport, PlanDataHoldsTheStepsArcsAndWords) {
   const auto& steps = d["animation"]["steps"];
   ASSERT_EQ(steps.size(), 1U);
   EXPECT_EQ(steps[0]["operation"], 0);
-  EXPECT_EQ(steps[0]["moving"], nlohmann::json::array({result.sequence[0].moving.first()}));
+  EXPECT_EQ(steps[0]["moving"], nlohmann::ordered_json::array({result.sequence[0].moving.first()}));
   EXPECT_EQ(steps[0]["motion"]["type"], "translation");
   const int arc = steps[0]["arc"];
   ASSERT_GE(arc, 0);
   EXPECT_EQ(d["plan"]["graph"]["arcs"][arc]["node"], 0);
   EXPECT_EQ(d["plan"]["graph"]["arcs"][arc]["moving"], steps[0]["moving"]);
   EXPECT_EQ(d["arc_animation"].size(), d["plan"]["graph"]["arcs"].size());
-  EXPECT_EQ(d["animation"]["first_step"], nlohmann::json::array({0, 0}));
+  EXPECT_EQ(d["animation"]["first_step"], nlohmann::ordered_json::array({0, 0}));
   // The words of step 1 without their number.
   const std::string words = steps[0]["words"];
   EXPECT_EQ(words.rfind("Add ", 0), 0U) << words;
   EXPECT_NE(words.find("</script><b>cap"), std::string::npos) << words;
-  EXPECT_EQ(d["warnings"], nlohmann::json::array({"a warning"}));
+  EXPECT_EQ(d["warnings"], nlohmann::ordered_json::array({"a warning"}));
 
   const std::string page = report_html(d);
   // The data's "</" is written "<\/", so the only closing script tags are the page's own two.
