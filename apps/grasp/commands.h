@@ -9,11 +9,13 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "console.h"
 #include "grasp/contact/connection_graph.h"
 #include "grasp/io/load.h"
 #include "grasp/plan/planner.h"
+#include "grasp/plan/precedence_file.h"
 #include "grasp/report/html_report.h"
 #include "grasp/report/plan_report.h"
 
@@ -62,6 +64,9 @@ struct PlanArgs {
   std::string method = "generate-test";
   std::string motions = "hybrid";
   bool no_connected = false;
+  std::string pe = "descriptive";   // --method linear's precedence expressions (thesis ch. 6)
+  std::string pe_scope = "global";
+  std::optional<std::string> emit_pes;  // --method linear: the global expressions (JSON or text)
   std::string graph = "full";
   std::string path_planner = "off";
   ContactArgs contact;
@@ -81,6 +86,7 @@ struct PlanRun {
   AssemblyAnalysis analysis;
   PlanResult result;
   PlanReportContext context;
+  std::optional<PrecedenceFile> expressions;  // --emit-pes: the run's global expressions
 };
 // The request for these options; UsageError for a bad value (checked before the long load).
 [[nodiscard]] PlanRequest plan_request(const PlanArgs& args);
@@ -119,15 +125,26 @@ void add_contact_options(CLI::App& command, ContactArgs& args);
 // A length or depth for messages: three significant digits.
 [[nodiscard]] std::string short_number(double x);
 
+// `grasp sequences --pes FILE`: the linear sequences a precedence-expression file describes.
+struct SequencesArgs {
+  std::string pes;
+  std::optional<std::string> before;  // "P,Q": sequences adding P before Q
+  std::vector<std::string> last;      // parts: sequences adding each last
+  std::optional<std::string> json;
+  bool quiet = false;
+};
+
 void add_info_command(CLI::App& app, InfoArgs& args);
 void add_contacts_command(CLI::App& app, ContactsArgs& args);
 void add_plan_command(CLI::App& app, PlanArgs& args);
 void add_render_command(CLI::App& app, RenderArgs& args);
+void add_sequences_command(CLI::App& app, SequencesArgs& args);
 
 [[nodiscard]] int run_info(const InfoArgs& args, const Console& console);
 [[nodiscard]] int run_contacts(const ContactsArgs& args, const Console& console);
 [[nodiscard]] int run_plan(const PlanArgs& args, const Console& console);
 [[nodiscard]] int run_render(const RenderArgs& args, const Console& console);
+[[nodiscard]] int run_sequences(const SequencesArgs& args, const Console& console);
 
 // Loads the assembly with a progress line and prints the loader's warnings.
 [[nodiscard]] LoadResult load_with_progress(const InputArgs& input, const Console& console);

@@ -62,6 +62,8 @@ int run(int argc, char** argv) {
   grasp::cli::add_plan_command(app, plan);
   grasp::cli::RenderArgs render;
   grasp::cli::add_render_command(app, render);
+  grasp::cli::SequencesArgs sequences;
+  grasp::cli::add_sequences_command(app, sequences);
 
   try {
     app.parse(argc, argv);
@@ -105,6 +107,10 @@ int run(int argc, char** argv) {
     if (cmd == "plan") {
       const grasp::cli::Console console(plan.input.quiet);
       return grasp::cli::run_plan(plan, console);
+    }
+    if (cmd == "sequences") {
+      const grasp::cli::Console console(sequences.quiet);
+      return grasp::cli::run_sequences(sequences, console);
     }
     if (cmd == "render") {
       const grasp::cli::Console console(render.plan.input.quiet);

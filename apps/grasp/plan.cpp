@@ -15,8 +15,11 @@
 
 #include "commands.h"
 #include "grasp/model/error.h"
+#include "grasp/plan/decomposer.h"
+#include "grasp/plan/linear.h"
 #include "grasp/plan/path_planner.h"
 #include "grasp/plan/planner.h"
+#include "grasp/plan/separable.h"
 #include "grasp/report/connection_graph_report.h"
 #include "grasp/report/plan_report.h"
 
@@ -69,8 +72,9 @@ void add_plan_command(CLI::App& app, PlanArgs& args) {
       "plan", "Plan the assembly: every feasible sequence as an AND/OR graph (thesis ch. 3)");
   add_input_file_option(*cmd, args.input);
   cmd->add_option("--method", args.method,
-                  "How subassemblies are split: generate-test (thesis fig. 3.8) or partition "
-                  "(the non-directional blocking graph, ch. 4; translations and hybrid motions)")
+                  "How subassemblies are split: generate-test (thesis fig. 3.8), partition "
+                  "(the non-directional blocking graph, ch. 4; translations and hybrid motions) "
+                  "or linear (one part at a time, with precedence expressions, ch. 6)")
       ->type_name("M")
       ->capture_default_str();
   cmd->add_option("--motions", args.motions,
@@ -81,6 +85,20 @@ void add_plan_command(CLI::App& app, PlanArgs& args) {
   cmd->add_flag("--no-connected,!--connected", args.no_connected,
                 "Also try splits whose sides are not connected by contacts (default: only "
                 "connected ones, thesis §3.2.2)");
+  cmd->add_option("--pe", args.pe,
+                  "--method linear: the precedence expressions that reuse earlier answers: none, "
+                  "simple, contact, descriptive (thesis §6.3, §6.4)")
+      ->check(CLI::IsMember({"none", "simple", "contact", "descriptive"}))
+      ->capture_default_str();
+  cmd->add_option("--pe-scope", args.pe_scope,
+                  "--method linear: local (inherited from the parent subassembly) or global "
+                  "(valid everywhere) precedence expressions")
+      ->check(CLI::IsMember({"local", "global"}))
+      ->capture_default_str();
+  cmd->add_option("--emit-pes", args.emit_pes,
+                  "--method linear with global expressions: write them to OUT, JSON when OUT "
+                  "ends in .json (what 'grasp sequences --pes' reads), readable text otherwise")
+      ->type_name("OUT");
   cmd->add_option("--graph", args.graph,
                   "full: the whole AND/OR graph; one: stop at the first complete sequence")
       ->check(CLI::IsMember({"full", "one"}))
@@ -128,6 +146,12 @@ PlanRequest plan_request(const PlanArgs& args) {
         "--method generate-test");
   request.graph = parse_graph_mode(args.graph);
   request.decompose.connected = !args.no_connected;
+  request.linear.pe = parse_pe_kind(args.pe);
+  request.linear.scope = parse_pe_scope(args.pe_scope);
+  if (args.emit_pes && (request.method != Method::linear || request.linear.scope != PeScope::global ||
+                        request.linear.pe == PeKind::none))
+    throw UsageError("--emit-pes writes the global precedence expressions of --method linear "
+                     "(with --pe-scope global and --pe simple, contact or descriptive)");
   request.prefer = parse_sequence_preference(args.prefer);
   if (args.contact.tolerance) request.tolerance = *args.contact.tolerance;
   if (args.up) {
@@ -176,14 +200,21 @@ std::unique_ptr<PlanRun> run_planner(const PlanArgs& args, PlanRequest request,
                                   " arcs, " + std::to_string(p.candidates) + " candidates tested");
     };
     auto previous = std::signal(SIGINT, on_interrupt);
-    run.result = plan(assembly, run.analysis.graph, request);
+    PlanningContext context(assembly, run.analysis.graph, request);
+    std::unique_ptr<Decomposer> decomposer = make_decomposer(request.method, context);
+    GeometricSeparability separability(context);
+    run.result = plan(context, *decomposer, separability);
     std::signal(SIGINT, previous == SIG_ERR ? SIG_DFL : previous);
+    if (args.emit_pes)
+      run.expressions = precedence_file(dynamic_cast<const LinearDecomposer&>(*decomposer),
+                                        context, args.input.file);
   }
   for (const std::string& w : run.result.warnings) console.warning(w);
   if (run.result.status == ExpandStatus::interrupted)
     console.warning("planning interrupted: the graph below is partial");
 
   run.context.method = request.method;
+  run.context.linear = request.linear;
   run.context.motions = request.separable.motions;
   run.context.contact_seconds = run.analysis.seconds;
   run.context.up = request.up;
@@ -200,6 +231,7 @@ int run_plan(const PlanArgs& args, const Console& console) {
   if (dot.to_stdout) throw UsageError("--dot needs a file name");
   if (args.html && *args.html == "-") throw UsageError("--html needs a file name");
   Output html = open_output(args.html, false, "html");
+  Output pes = open_output(args.emit_pes, false, "emit-pes");
 
   const std::unique_ptr<PlanRun> owned = run_planner(args, request, console);
   const PlanRun& run = *owned;
@@ -219,6 +251,11 @@ int run_plan(const PlanArgs& args, const Console& console) {
     warnings.insert(warnings.end(), result.warnings.begin(), result.warnings.end());
     write_output(html, report_html(plan_report_data(assembly, result, context,
                                                     html_inputs(args.input), warnings)));
+  }
+  if (pes.file.is_open() && run.expressions) {
+    const bool as_json = pes.name.size() >= 5 && pes.name.compare(pes.name.size() - 5, 5, ".json") == 0;
+    write_output(pes, as_json ? write_precedence_json(*run.expressions)
+                              : write_precedence_text(*run.expressions));
   }
   std::ostringstream words;
   write_plan_text(words, assembly, result, context);

@@ -91,7 +91,7 @@ void add_render_command(CLI::App& app, RenderArgs& args) {
       ->type_name("WxH")
       ->capture_default_str();
   cmd->add_option("--method", args.plan.method,
-                  "With --step: how subassemblies are split (generate-test or partition)")
+                  "With --step: how subassemblies are split (generate-test, partition or linear)")
       ->type_name("M")
       ->capture_default_str();
   cmd->add_option("--motions", args.plan.motions,

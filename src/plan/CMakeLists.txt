@@ -7,6 +7,9 @@ add_library(grasp_plan
   partitionings.cpp
   partition.cpp
   decomposer.cpp
+  precedence.cpp
+  linear.cpp
+  precedence_file.cpp
   expand.cpp
   path_planner.cpp
   separable.cpp

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "grasp/model/error.h"
+#include "grasp/plan/linear.h"
 #include "grasp/plan/partitionings.h"
 
 namespace grasp {
@@ -140,6 +141,8 @@ std::unique_ptr<Decomposer> make_decomposer(Method method, PlanningContext& cont
       return std::make_unique<GenerateTestDecomposer>(context);
     case Method::partition:
       return std::make_unique<PartitionDecomposer>(context);
+    case Method::linear:
+      return std::make_unique<LinearDecomposer>(context);
   }
   throw Error("make_decomposer: unknown method");
 }

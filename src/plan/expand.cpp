@@ -107,6 +107,7 @@ class Expander {
     if (sink.seen == 0 && !d.interrupted && !d.stopped && !stopped_) r_.stuck.push_back(parts);
     r_.stats.candidates += d.stats.candidates;
     r_.stats.partition += d.stats.partition;
+    r_.stats.linear += d.stats.linear;
     for (std::string& w : d.warnings) r_.warnings.push_back(std::move(w));
     if (d.interrupted) stop();
     report(0);

@@ -276,6 +276,18 @@ ordered_json plan_json(const Assembly& assembly, const PlanResult& r,
                 {"seconds_freedom", number(s.separable.freedom_seconds, 1.0)},
                 {"seconds_sweep", number(s.separable.sweep_seconds, 1.0)},
                 {"seconds_path", number(s.separable.path_seconds, 1.0)}};
+  if (context.method == Method::linear) {
+    // The linear method's counters (thesis Table 6.5's geometric calls), over all nodes.
+    const LinearStats& l = s.expand.linear;
+    j["stats"]["linear"] = {{"pe", std::string(to_string(context.linear.pe))},
+                            {"pe_scope", std::string(to_string(context.linear.scope))},
+                            {"movable_calls", l.movable_calls},
+                            {"geometric_calls", l.geometric_calls},
+                            {"pe_evaluations", l.pe_evaluations},
+                            {"pe_hits", l.pe_hits},
+                            {"pe_created", l.pe_created},
+                            {"root_sweeps", l.root_sweeps}};
+  }
   if (context.method == Method::partition) {
     // PARTITION's own counters, summed over the nodes expanded (docs/cli.md).
     const PartitionStats& p = s.expand.partition;

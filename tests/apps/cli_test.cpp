@@ -665,11 +665,11 @@ TEST(CliPlan, CrateJsonFollowsTheContract) {
   // The sequence: first removal first; screw2, screw1, lid, cargo (§1.2 read backwards).
   const nlohmann::json& seq = j["sequence"];
   ASSERT_EQ(seq.size(), 4U);
-  EXPECT_EQ(seq[0]["moving"], nlohmann::json({4}));
-  EXPECT_EQ(seq[1]["moving"], nlohmann::json({3}));
-  EXPECT_EQ(seq[2]["moving"], nlohmann::json({2}));
-  EXPECT_EQ(seq[3]["moving"], nlohmann::json({1}));
-  EXPECT_EQ(seq[3]["still"], nlohmann::json({0}));
+  EXPECT_EQ(seq[0]["moving"], nlohmann::json::array({4}));
+  EXPECT_EQ(seq[1]["moving"], nlohmann::json::array({3}));
+  EXPECT_EQ(seq[2]["moving"], nlohmann::json::array({2}));
+  EXPECT_EQ(seq[3]["moving"], nlohmann::json::array({1}));
+  EXPECT_EQ(seq[3]["still"], nlohmann::json::array({0}));
   EXPECT_FALSE(j.contains("reason"));
   for (const char* k : {"seconds", "geometric_calls", "sweeps", "sweep_cache_hits",
                         "separable_calls", "path_queries", "candidates"}) {
@@ -874,7 +874,7 @@ TEST(CliPlan, AskReadsAnswersFromAPipe) {
     if (a["motion"]["type"] != "unspecified") continue;
     ++unspecified;
     EXPECT_EQ(a["node"], 0);
-    EXPECT_EQ(a["moving"], nlohmann::json({1}));
+    EXPECT_EQ(a["moving"], nlohmann::json::array({1}));
   }
   EXPECT_EQ(unspecified, 1);
 }
@@ -1072,7 +1072,7 @@ TEST(CliPlan, GltfIsYUpUnlessUpSaysOtherwise) {
   EXPECT_EQ(y["up"], "+y");
   EXPECT_EQ(z["up"], "+z");
   ASSERT_EQ(y["sequence"].size(), 1U);
-  EXPECT_EQ(y["sequence"][0]["moving"], nlohmann::json({1}));
+  EXPECT_EQ(y["sequence"][0]["moving"], nlohmann::json::array({1}));
   EXPECT_EQ(y["sequence"][0]["motion"]["direction"], nlohmann::json({0, 1, 0}));
   for (nlohmann::json* j : {&y, &z}) {
     j->erase("stats");
@@ -1168,3 +1168,59 @@ TEST(CliClearance, ClevisLinksAndIslands) {
 
 }  // namespace
 }  // namespace grasp
+
+// ---- linear plans, precedence expressions and `grasp sequences` --------------------------------
+
+TEST(CliSequences, EmittedExpressionsAnswerWithoutGeometry) {
+  const TempDir dir("grasp_cli_pes");
+  const std::string pes = (fs::path(dir.path()) / "crate.json").string();
+  const std::string text = (fs::path(dir.path()) / "crate.txt").string();
+  const RunResult p = run_cli({"plan", crate(), "--method", "linear", "--emit-pes", pes,
+                               "--json", "-", "-q"});
+  ASSERT_EQ(p.status, 0) << p.err;
+  const nlohmann::json plan = nlohmann::json::parse(p.out);
+  EXPECT_EQ(plan["stats"]["linear"]["pe"], "descriptive");
+  EXPECT_EQ(plan["stats"]["linear"]["pe_scope"], "global");
+  ASSERT_EQ(run_cli({"plan", crate(), "--method", "linear", "--emit-pes", text, "-q"}).status,
+            0);
+  // One readable line per expression, each for a part of the crate.
+  std::ifstream in(text);
+  const std::string words((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  expect_matches(words, "^Precedence expressions of .*crate\\.grasp\\.json \\(descriptive, global\\)");
+  expect_matches(words, "\\nlid: \\(\\? ∧ ¬\\(P\\[box\\] ∧ \\(P\\[screw1\\] ∨ P\\[screw2\\]\\)\\)\\)");
+
+  // The crate's two linear sequences (screw1 and screw2 in either order, after the lid): the lid
+  // always joins before screw1, screw2 is last in one of them, the cargo never last.
+  const RunResult s = run_cli({"sequences", "--pes", pes, "--before", "lid,screw1", "--last",
+                               "screw2", "--last", "cargo", "--json", "-", "-q"});
+  ASSERT_EQ(s.status, 0) << s.err;
+  const nlohmann::json j = nlohmann::json::parse(s.out);
+  EXPECT_EQ(j["sequences"], plan["counts"]["trees"]);
+  EXPECT_EQ(j["sequences"], "2");
+  EXPECT_EQ(j["graph"]["nodes"].size(), plan["graph"]["nodes"].size());
+  EXPECT_EQ(j["graph"]["arcs"].size(), plan["graph"]["arcs"].size());
+  ASSERT_EQ(j["queries"].size(), 3U);
+  EXPECT_EQ(j["queries"][0]["sequences"], "2");
+  EXPECT_EQ(j["queries"][0]["ever"], true);
+  EXPECT_EQ(j["queries"][1]["sequences"], "1");
+  EXPECT_EQ(j["queries"][2]["sequences"], "0");
+}
+
+TEST(CliSequences, BadUseAndBadFiles) {
+  // --emit-pes needs the linear method's global expressions: refused before the load.
+  expect_bad_input(run_cli({"plan", crate(), "--emit-pes", "x.json"}), {"--emit-pes"});
+  expect_bad_input(run_cli({"plan", crate(), "--method", "linear", "--pe-scope", "local",
+                            "--emit-pes", "x.json"}),
+                   {"--pe-scope global"});
+  const TempDir dir("grasp_cli_pes_bad");
+  const std::string bad = dir.file("bad.json", "{\"format\": \"something else\"}");
+  expect_bad_input(run_cli({"sequences", "--pes", bad}), {bad, "not a precedence-expression file"});
+  expect_bad_input(run_cli({"sequences", "--pes", (fs::path(dir.path()) / "none.json").string()}),
+                   {"cannot open"});
+  const std::string pes = (fs::path(dir.path()) / "crate.json").string();
+  ASSERT_EQ(run_cli({"plan", crate(), "--method", "linear", "--emit-pes", pes, "-q"}).status,
+            0);
+  expect_bad_input(run_cli({"sequences", "--pes", pes, "--before", "lid,wheel"}),
+                   {"no part 'wheel'", "'screw1'"});
+  expect_bad_input(run_cli({"sequences", "--pes", pes, "--before", "lid"}), {"P,Q"});
+}

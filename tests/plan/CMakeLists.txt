@@ -15,5 +15,6 @@ grasp_test(grasp_plan_tests
   bearing_test.cpp
   cosmetic_thread_test.cpp
   tolerances_test.cpp
+  linear_test.cpp
 )
 target_link_libraries(grasp_plan_tests PRIVATE grasp::plan gmpxx gmp)

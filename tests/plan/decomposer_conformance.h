@@ -36,6 +36,9 @@ namespace grasp::plan_test {
 struct DecomposerFactory {
   std::string name;
   std::function<std::unique_ptr<Decomposer>(PlanningContext&)> make;
+  // The method returns only splits with a one-part side (linear sequences, thesis ch. 6): its
+  // completeness is against the brute force's one-part splits.
+  bool linear = false;
 };
 inline std::ostream& operator<<(std::ostream& os, const DecomposerFactory& f) {
   return os << f.name;
@@ -202,10 +205,11 @@ TEST_P(DecomposerConformance, Misuse) {
 
 // ---- completeness against brute force, with the real SEPARABLE ----
 
-// Every partitioning of `node` (connected sides only when `connected`) that a fresh
-// GeometricSeparability accepts, as the side without the node's lowest part.
+// Every partitioning of `node` (connected sides only when `connected`; with `linear`, only those
+// with a one-part side) that a fresh GeometricSeparability accepts, as the side without the
+// node's lowest part.
 inline std::set<Mask> brute_feasible(const Assembly& a, const ConnectionGraph& g, Mask node,
-                                     const PlanRequest& rq, bool connected) {
+                                     const PlanRequest& rq, bool connected, bool linear = false) {
   GeometricSeparability sep(a, g, rq);
   const std::vector<Mask> nb = neighbour_masks(g);
   std::set<Mask> out;
@@ -213,6 +217,7 @@ inline std::set<Mask> brute_feasible(const Assembly& a, const ConnectionGraph& g
     const Mask second = node & ~first;
     if (connected && !(plan_test::connected(nb, first) && plan_test::connected(nb, second)))
       continue;
+    if (linear && __builtin_popcountll(first) != 1 && __builtin_popcountll(second) != 1) continue;
     const int n = g.part_count;
     if (sep.test(set_of(first, n), set_of(second, n)).separable) out.insert(first);
   }
@@ -246,7 +251,7 @@ TEST_P(DecomposerConformance, EqualsBruteForceWithTheGeometricTestOnVoxelAssembl
             const Mask m = mask_of(f.moving), s = mask_of(f.still);
             got.insert((m & (node & ~(node - 1))) != 0 ? s : m);
           }
-          EXPECT_EQ(got, brute_feasible(a, g, node, rq, connected))
+          EXPECT_EQ(got, brute_feasible(a, g, node, rq, connected, GetParam().linear))
               << "voxel case " << c << ", " << to_string(motions)
               << (connected ? ", connected" : ", unconnected") << ", node " << node;
           ++compared;

@@ -68,12 +68,18 @@ INSTANTIATE_TEST_SUITE_P(
                                         [](PlanningContext& c) {
                                           return make_decomposer("partition", c);
                                         }},
+                      DecomposerFactory{"linear",
+                                        [](PlanningContext& c) {
+                                          return make_decomposer("linear", c);
+                                        },
+                                        /*linear=*/true},
                       DecomposerFactory{"subsets",
                                         [](PlanningContext& c) -> std::unique_ptr<Decomposer> {
                                           return std::make_unique<SubsetsDecomposer>(c);
                                         }}),
     [](const ::testing::TestParamInfo<DecomposerFactory>& i) {
       if (i.param.name == "generate-test") return std::string("GenerateTest");
+      if (i.param.name == "linear") return std::string("Linear");
       return i.param.name == "partition" ? std::string("Partition") : std::string("Mock");
     });
 
@@ -202,8 +208,11 @@ TEST(GenerateTest, ByName) {
   EXPECT_EQ(make_decomposer("generate-test", ctx)->name(), "generate-test");
   EXPECT_EQ(make_decomposer(Method::generate_test, ctx)->name(), "generate-test");
   EXPECT_THROW((void)make_decomposer("partition-ish", ctx), Error);
-  EXPECT_EQ(decomposer_names(), (std::vector<std::string>{"generate-test", "partition"}));
+  EXPECT_EQ(decomposer_names(),
+            (std::vector<std::string>{"generate-test", "partition", "linear"}));
   EXPECT_EQ(make_decomposer("partition", ctx)->name(), "partition");
+  EXPECT_EQ(make_decomposer("linear", ctx)->name(), "linear");
+  EXPECT_EQ(parse_method("linear"), Method::linear);
   EXPECT_EQ(parse_method("partition"), Method::partition);
   EXPECT_EQ(parse_method("generate-test"), Method::generate_test);
   EXPECT_EQ(to_string(Method::generate_test), "generate-test");

@@ -29,6 +29,12 @@ class PartSet {
   [[nodiscard]] bool empty() const;
   [[nodiscard]] PartSet complement() const;
   [[nodiscard]] bool is_subset_of(const PartSet& o) const;
+  // Whether the two sets share a member (same universe), word by word without allocating.
+  [[nodiscard]] bool intersects(const PartSet& o) const {
+    for (std::size_t k = 0; k < words_.size(); ++k)
+      if ((words_[k] & o.words_[k]) != 0) return true;
+    return false;
+  }
   [[nodiscard]] std::vector<int> members() const;  // increasing
   [[nodiscard]] int first() const;                 // the lowest member; −1 when empty
   // Calls f(i) for each member i, increasing, without building a vector.

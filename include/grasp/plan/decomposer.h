@@ -18,6 +18,8 @@
 // (CONN-PARTITIONINGS in its order, or all of them when `connected` is false) and pass on those
 // the SeparabilityTest accepts. Its cost is the number of candidates examined times one test.
 //
+// "linear" is DECOMPOSE of fig. 6.1 with precedence expressions (grasp/plan/linear.h).
+//
 // "partition" is PARTITION of ch. 4 (grasp/plan/partition.h): the candidates are the locally
 // free partitionings the node's non-directional blocking graph gives — translations and, with
 // hybrid motions, the screws and rotations of threaded and cylindrical contacts — each tested by
@@ -68,9 +70,20 @@ class PartitionCallback final : public PartitionSink {
   std::function<bool(FeasiblePartition&&)> f_;
 };
 
+struct LinearStats {
+  std::int64_t movable_calls = 0;    // MOVABLE calls (parts whose rest is connected)
+  std::int64_t geometric_calls = 0;  // of them, answered by SEPARABLE
+  std::int64_t pe_evaluations = 0;   // expressions evaluated
+  std::int64_t pe_hits = 0;          // of them, T or F (a geometric call saved)
+  std::int64_t pe_created = 0;       // expressions made from geometric answers
+  std::int64_t root_sweeps = 0;      // extra sweeps against the root's parts (global)
+  LinearStats& operator+=(const LinearStats& o);
+};
+
 struct DecomposeStats {
   std::uint64_t candidates = 0;  // partitionings examined (SEPARABLE calls)
   PartitionStats partition;      // the partition method's NDBG counters (zero otherwise)
+  LinearStats linear;            // the linear method's (zero otherwise)
 };
 
 // How one streamed DECOMPOSE ended.

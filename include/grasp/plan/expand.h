@@ -37,6 +37,7 @@ struct ExpandStats {
   int nodes_expanded = 0;        // DECOMPOSE calls
   std::uint64_t candidates = 0;  // partitionings examined, over all nodes
   PartitionStats partition;      // the partition method's NDBG counters, over all nodes
+  LinearStats linear;            // the linear method's, over all nodes
 };
 
 struct ExpandResult {

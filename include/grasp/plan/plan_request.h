@@ -30,6 +30,7 @@ class PathPlanner;
 enum class Method {
   generate_test,  // generate the candidates (CONN-PARTITIONINGS), test each (fig. 3.8)
   partition,      // candidates from the non-directional blocking graph (PARTITION, ch. 4)
+  linear,         // one part at a time, with precedence expressions (DECOMPOSE of fig. 6.1, ch. 6)
 };
 // "generate-test", "partition".
 [[nodiscard]] std::string_view to_string(Method method);
@@ -63,6 +64,27 @@ struct DecomposeOptions {
   std::uint64_t progress_every = 4096;
 };
 
+// The precedence expressions of the linear method (thesis ch. 6; `--pe`, `--pe-scope`).
+enum class PeKind {
+  none,         // MOVABLE of fig. 6.2: every part asked of the geometry in every node
+  simple,       // §6.3.1 / §6.4.1: a sufficient condition when the part is movable
+  contact,      // §6.3.2 / §6.4.2: + the constraining parts when it is not
+  descriptive,  // §6.3.3 / §6.4.3: + the freedom cone's facets and the directions' blockers
+};
+[[nodiscard]] std::string_view to_string(PeKind k);  // "none", "simple", "contact", "descriptive"
+[[nodiscard]] PeKind parse_pe_kind(std::string_view name);
+enum class PeScope {
+  local,   // §6.3: one expression per part per node, inherited from the node's first parent
+  global,  // §6.4: a list per part, valid in every subassembly of the root
+};
+[[nodiscard]] std::string_view to_string(PeScope s);  // "local", "global"
+[[nodiscard]] PeScope parse_pe_scope(std::string_view name);
+
+struct LinearOptions {
+  PeKind pe = PeKind::descriptive;
+  PeScope scope = PeScope::global;
+};
+
 struct SeparableOptions {
   MotionModel motions = MotionModel::hybrid;
   // Seconds the path planner may take per query (a person answering is not timed).
@@ -81,6 +103,7 @@ struct PlanRequest {
   Method method = Method::generate_test;
   GraphMode graph = GraphMode::full;
   DecomposeOptions decompose;
+  LinearOptions linear;  // the linear method's only
   SeparableOptions separable;
   // Length tolerance of the sweeps; 0: the connection graph's tolerance (docs/tolerances.md).
   double tolerance = 0.0;

@@ -110,6 +110,11 @@ class SeparabilityTest {
   [[nodiscard]] Separation test(const PartSet& first, const PartSet& second);
   // The counts of every test, plus whatever an implementation adds (see extra_stats()).
   [[nodiscard]] SeparableStats stats() const;
+  // Whether the answers come from the assembly's geometry by SEPARABLE's stages, so that their
+  // trials list every blocking pair of every motion swept and the facts precedence expressions
+  // rest on hold (thesis ch. 6: fewer parts never block more). A mock says nothing of the kind:
+  // the linear method then asks it about every part in every node.
+  [[nodiscard]] virtual bool geometric() const { return false; }
 
  protected:
   [[nodiscard]] virtual Separation decide(const PartSet& first, const PartSet& second) = 0;

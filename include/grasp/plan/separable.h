@@ -55,6 +55,7 @@ class GeometricSeparability final : public SeparabilityTest {
   ~GeometricSeparability() override;
 
   [[nodiscard]] PlanningContext& context() const { return *context_; }
+  [[nodiscard]] bool geometric() const override { return true; }
 
   // ---- the stages of test(), in order ----
   // 0. A split that separates a declared fixed pair: not separable (no geometry asked).

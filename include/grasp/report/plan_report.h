@@ -27,6 +27,7 @@ namespace grasp {
 
 struct PlanReportContext {
   Method method = Method::generate_test;
+  LinearOptions linear;  // the linear method's precedence expressions
   MotionModel motions = MotionModel::hybrid;
   double contact_seconds = 0.0;  // time spent finding the contacts (reported in stats)
   // The up axis of the words ("from above" is the side up points to). Unset: the one the file

@@ -1,0 +1,487 @@
+// The linear method and its precedence expressions (thesis ch. 6):
+//   - Table 6.1 as printed in the thesis, cell by cell;
+//   - the standard form's word-parallel evaluation against its own formula evaluated by Table
+//     6.1, on random expressions over sets that cross a word boundary;
+//   - the thesis' worked examples of §6.2.2 (the cargo);
+//   - every mode (none; local and global × simple, contact, descriptive) builds the same linear
+//     AND/OR graph as a brute force written here — a breadth-first walk from the root asking a
+//     fresh SEPARABLE about every part whose rest is connected — on bundled examples and on
+//     random voxel assemblies; on the small examples it is also the one-part part of the
+//     generate-and-test graph.
+#include "grasp/plan/linear.h"
+
+#include <gtest/gtest.h>
+
+#include <deque>
+#include <map>
+#include <random>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "grasp/contact/connection_graph.h"
+#include "grasp/io/load.h"
+#include "grasp/plan/planner.h"
+#include "grasp/plan/precedence_file.h"
+#include "grasp/plan/separable.h"
+#include "support/files.h"
+#include "support/reduced.h"
+#include "support/voxels.h"
+
+namespace grasp {
+namespace {
+
+using test::kReduced;
+
+TEST(Truth, Table61AsPrinted) {
+  constexpr Truth T = Truth::t, M = Truth::maybe, F = Truth::f;
+  const Truth values[3] = {T, M, F};  // the rows and columns of Table 6.1, in its order
+  const Truth table_or[3][3] = {{T, T, T}, {T, M, M}, {T, M, F}};
+  const Truth table_and[3][3] = {{T, M, F}, {M, M, F}, {F, F, F}};
+  const Truth table_not[3] = {F, M, T};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(truth_not(values[i]), table_not[i]);
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_EQ(truth_or(values[i], values[j]), table_or[i][j]) << i << " " << j;
+      EXPECT_EQ(truth_and(values[i], values[j]), table_and[i][j]) << i << " " << j;
+    }
+  }
+}
+
+TEST(PrecedenceExpression, TheCargoOfSection622) {
+  // E_cargo = (? ∧ ¬P_box) ∨ ¬P_lid: F with box and lid, T without the lid, ? with the lid only.
+  enum { box, lid, cargo, screw1, n };
+  PrecedenceExpression e(cargo, n);
+  e.add_blocking_clause(PartSet::of(n, {box}));
+  e.add_sufficient(PartSet::of(n, {lid}), Motion::translation({-1, 0, 0}));
+  EXPECT_EQ(e.evaluate(PartSet::of(n, {box, lid, cargo, screw1})).truth, Truth::f);
+  EXPECT_EQ(e.evaluate(PartSet::of(n, {box, cargo})).truth, Truth::t);
+  EXPECT_EQ(e.evaluate(PartSet::of(n, {box, cargo})).sufficient, 0);
+  EXPECT_EQ(e.evaluate(PartSet::of(n, {lid, cargo})).truth, Truth::maybe);
+  EXPECT_EQ(e.to_string({"box", "lid", "cargo", "screw1"}), "((? ∧ ¬P[box]) ∨ ¬P[lid])");
+  // The contact form of §6.3.2, ? ∧ ¬(P_box ∧ P_lid): F with both, ? otherwise, never T.
+  PrecedenceExpression c(cargo, n);
+  c.add_blocking_clause(PartSet::of(n, {box}));
+  c.add_blocking_clause(PartSet::of(n, {lid}));
+  EXPECT_EQ(c.evaluate(PartSet::of(n, {box, lid, cargo})).truth, Truth::f);
+  EXPECT_EQ(c.evaluate(PartSet::of(n, {box, cargo, screw1})).truth, Truth::maybe);
+  EXPECT_EQ(c.to_string({"box", "lid", "cargo", "screw1"}), "(? ∧ ¬(P[box] ∧ P[lid]))");
+  // No condition at all: ?, everywhere.
+  EXPECT_EQ(PrecedenceExpression(cargo, n).evaluate(PartSet::all(n)).truth, Truth::maybe);
+}
+
+TEST(PrecedenceExpression, BitEvaluationEqualsTable61OnItsFormula) {
+  std::mt19937 rng(61);
+  int decided = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int n = 2 + static_cast<int>(rng() % 90);  // across the 64-part word boundary
+    const auto random_set = [&](double p) {
+      PartSet s(n);
+      std::bernoulli_distribution in(p);
+      for (int i = 0; i < n; ++i)
+        if (in(rng)) s.insert(i);
+      return s;
+    };
+    PrecedenceExpression e(static_cast<int>(rng() % n), n);
+    const int clauses = static_cast<int>(rng() % 5), terms = static_cast<int>(rng() % 3);
+    const double density = 3.0 / n;
+    // The same expression built here as a formula from the raw conditions (before the class
+    // absorbs redundant clauses): (? ∧ ¬B) ∨ S1 ∨ …
+    std::vector<PeFormula> b, s_terms;
+    const auto any_of = [](const PartSet& s) {
+      std::vector<PeFormula> atoms;
+      s.for_each([&](int i) { atoms.push_back(PeFormula::atom(i)); });
+      return PeFormula::disjunction(std::move(atoms));
+    };
+    bool blocking = false;
+    for (int k = 0; k < clauses; ++k) {
+      // Some clauses contain others, so that absorption has work.
+      PartSet c = random_set(density);
+      if (k > 0 && rng() % 2 == 0) c |= e.blocking_clauses().back();
+      b.push_back(any_of(c));
+      e.add_blocking_clause(c);
+      blocking = true;
+    }
+    if (rng() % 3 == 0) {
+      const PartSet x = random_set(density);
+      x.for_each([&](int i) { b.push_back(PeFormula::negation(PeFormula::atom(i))); });
+      e.add_blocking_absence(x);
+      blocking = true;
+    }
+    if (rng() % 5 == 0) {
+      e.set_blocking();
+      blocking = true;
+    }
+    for (int k = 0; k < terms; ++k) {
+      PrecedenceExpression::Sufficient t{random_set(density), Motion::translation({0, 0, 1}),
+                                         true, random_set(density / 2), random_set(density)};
+      std::vector<PeFormula> f;
+      t.all_of.for_each([&](int i) { f.push_back(PeFormula::atom(i)); });
+      if (!t.one_of.empty()) f.push_back(any_of(t.one_of));
+      f.push_back(PeFormula::negation(any_of(t.absent)));
+      s_terms.push_back(PeFormula::conjunction(std::move(f)));
+      e.add_sufficient(std::move(t));
+    }
+    std::vector<PeFormula> top{
+        blocking ? PeFormula::conjunction(
+                       {PeFormula::maybe(), PeFormula::negation(PeFormula::conjunction(b))})
+                 : PeFormula::maybe()};
+    for (PeFormula& t : s_terms) top.push_back(std::move(t));
+    const PeFormula raw = PeFormula::disjunction(std::move(top));
+    const PeFormula f = e.to_formula();
+    for (int k = 0; k < 20; ++k) {
+      const PartSet present = random_set(0.5 + 0.45 * std::sin(k));
+      const PeValue v = e.evaluate(present);
+      ASSERT_EQ(v.truth, f.evaluate(present)) << "trial " << trial;
+      ASSERT_EQ(v.truth, raw.evaluate(present)) << "trial " << trial;
+      if (v.truth == Truth::t) {
+        // The term named holds.
+        ASSERT_GE(v.sufficient, 0);
+        EXPECT_TRUE(e.sufficient()[v.sufficient].holds(present));
+      }
+      decided += v.truth != Truth::maybe;
+    }
+  }
+  EXPECT_GT(decided, 10000);
+}
+
+// ---- the linear AND/OR graph ----
+
+struct Loaded {
+  Assembly assembly;
+  ConnectionGraph graph;
+};
+
+Loaded load_file(const std::string& path) {
+  Loaded l;
+  l.assembly = load_assembly(path).assembly;
+  l.graph = complete_assembly(l.assembly);
+  return l;
+}
+
+// (node, the lower of its two sides): the arcs of a graph, whatever their motions.
+using ArcKey = std::pair<PartSet, PartSet>;
+std::set<ArcKey> arcs_of(const AndOrGraph& g) {
+  std::set<ArcKey> out;
+  for (int i = 0; i < g.arc_count(); ++i) {
+    const AndArc& a = g.arc(i);
+    const PartSet& m = g.node(a.moving);
+    const PartSet& s = g.node(a.still);
+    out.insert({g.node(a.parent), m < s ? m : s});
+  }
+  return out;
+}
+
+bool connected_set(const ConnectionGraph& g, const PartSet& s) {
+  std::vector<PartSet> nb(static_cast<std::size_t>(g.part_count), PartSet(g.part_count));
+  for (const Link& l : g.links) {
+    nb[l.a].insert(l.b);
+    nb[l.b].insert(l.a);
+  }
+  const int first = s.first();
+  if (first < 0) return false;
+  PartSet seen(g.part_count);
+  std::deque<int> queue{first};
+  seen.insert(first);
+  while (!queue.empty()) {
+    const int i = queue.front();
+    queue.pop_front();
+    nb[i].for_each([&](int j) {
+      if (s.contains(j) && !seen.contains(j)) {
+        seen.insert(j);
+        queue.push_back(j);
+      }
+    });
+  }
+  return seen == s;
+}
+
+// The brute force: from the root, every node's parts whose rest is connected asked of a fresh
+// SEPARABLE (one per run, no expressions), breadth first.
+std::set<ArcKey> brute_linear(const Loaded& l, MotionModel motions) {
+  PlanRequest rq;
+  rq.separable.motions = motions;
+  GeometricSeparability sep(l.assembly, l.graph, rq);
+  const int n = l.graph.part_count;
+  std::set<ArcKey> arcs;
+  std::set<PartSet> seen{PartSet::all(n)};
+  std::deque<PartSet> queue{PartSet::all(n)};
+  while (!queue.empty()) {
+    const PartSet node = queue.front();
+    queue.pop_front();
+    if (node.size() < 2) continue;
+    for (const int p : node.members()) {
+      PartSet rest = node;
+      rest.erase(p);
+      if (!connected_set(l.graph, rest)) continue;
+      const PartSet single = PartSet::of(n, {p});
+      if (!sep.test(single, rest).separable) continue;
+      arcs.insert({node, single < rest ? single : rest});
+      if (seen.insert(rest).second) queue.push_back(rest);
+    }
+  }
+  return arcs;
+}
+
+std::string text_of(const PartSet& s) {
+  std::string out = "{";
+  s.for_each([&](int i) { out += (out.size() > 1 ? "," : "") + std::to_string(i); });
+  return out + "}";
+}
+
+// A few arcs of each side of a difference, readably.
+std::string difference(const std::set<ArcKey>& got, const std::set<ArcKey>& want) {
+  std::string out;
+  int shown = 0;
+  for (const ArcKey& a : got)
+    if (!want.count(a) && shown++ < 5) out += "\n  extra: " + text_of(a.first) + " " + text_of(a.second);
+  shown = 0;
+  for (const ArcKey& a : want)
+    if (!got.count(a) && shown++ < 5)
+      out += "\n  missing: " + text_of(a.first) + " " + text_of(a.second);
+  return out;
+}
+
+struct Mode {
+  PeKind pe;
+  PeScope scope;
+};
+std::vector<Mode> all_modes() {
+  std::vector<Mode> out{{PeKind::none, PeScope::global}};
+  for (PeScope s : {PeScope::local, PeScope::global})
+    for (PeKind k : {PeKind::simple, PeKind::contact, PeKind::descriptive}) out.push_back({k, s});
+  return out;
+}
+
+PlanResult plan_linear(const Loaded& l, Mode m, MotionModel motions) {
+  PlanRequest rq;
+  rq.method = Method::linear;
+  rq.linear = {m.pe, m.scope};
+  rq.separable.motions = motions;
+  return plan(l.assembly, l.graph, rq);
+}
+
+// Every mode against the brute force; returns the arcs.
+std::set<ArcKey> expect_all_modes_equal(const Loaded& l, MotionModel motions,
+                                        const std::string& what) {
+  const std::set<ArcKey> want = brute_linear(l, motions);
+  std::int64_t calls_none = -1;
+  for (const Mode& m : all_modes()) {
+    const PlanResult r = plan_linear(l, m, motions);
+    const std::set<ArcKey> got = arcs_of(r.graph);
+    EXPECT_TRUE(got == want) << what << ", " << to_string(motions) << ", pe " << to_string(m.pe)
+                             << " " << to_string(m.scope) << ": " << got.size()
+                             << " arcs, brute force " << want.size() << difference(got, want);
+    const LinearStats& s = r.stats.expand.linear;
+    EXPECT_EQ(s.geometric_calls + s.pe_hits, s.movable_calls) << what;
+    if (m.pe == PeKind::none) calls_none = s.geometric_calls;
+    else EXPECT_LE(s.geometric_calls, calls_none) << what << ": expressions cost calls";
+  }
+  return want;
+}
+
+class LinearExamples : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(LinearExamples, EveryModeBuildsTheBruteForceGraph) {
+  const Loaded l = load_file(std::string(GRASP_DATA_DIR "/assemblies/") + GetParam());
+  const std::set<ArcKey> linear = expect_all_modes_equal(l, MotionModel::hybrid, GetParam());
+  // And it is the one-part part of the generate-and-test graph, reached from the root by
+  // one-part arcs.
+  PlanRequest rq;
+  const PlanResult gt = plan(l.assembly, l.graph, rq);
+  std::set<ArcKey> one_part;
+  std::set<PartSet> reached{PartSet::all(l.graph.part_count)};
+  const std::set<ArcKey> all = arcs_of(gt.graph);
+  bool grew = true;  // (the set's order does not put parents first: repeat until nothing is new)
+  while (grew) {
+    grew = false;
+    for (const auto& [node, side] : all) {
+      if (!reached.count(node)) continue;
+      PartSet other = node;
+      other -= side;
+      if (side.size() != 1 && other.size() != 1) continue;
+      if (!one_part.insert({node, side}).second) continue;
+      grew = true;
+      for (const PartSet& child : {side, other})
+        if (child.size() >= 2) reached.insert(child);
+    }
+  }
+  EXPECT_EQ(one_part, linear);
+}
+
+// The sequences of a linear graph by brute force: every AND-tree walked as a chain of
+// removals, each part's join step computed (the parts of the final subassembly — a pair, a unit
+// or a single part — join first, together), and the two queries counted from those steps.
+struct Enumerated {
+  std::int64_t sequences = 0;
+  std::map<std::pair<int, int>, std::int64_t> before;  // (p, q): sequences joining p before q
+  std::map<int, std::int64_t> last;
+};
+void enumerate(const AndOrGraph& g, int node, std::vector<int>& removed, Enumerated& out,
+               std::int64_t cap) {
+  if (out.sequences > cap) return;
+  const auto finish = [&](const PartSet& first_joined) {
+    const int n = g.node(0).universe();
+    std::vector<int> step(static_cast<std::size_t>(n), 0);
+    first_joined.for_each([&](int i) { step[i] = 1; });
+    for (std::size_t k = 0; k < removed.size(); ++k)
+      step[removed[k]] = static_cast<int>(removed.size() - k) + 1;  // first removed joins last
+    ++out.sequences;
+    g.node(0).for_each([&](int p) {
+      g.node(0).for_each([&](int q) {
+        if (p != q && step[p] < step[q]) ++out.before[{p, q}];
+      });
+    });
+    if (!removed.empty()) ++out.last[removed.front()];
+  };
+  if (g.is_leaf(node)) {
+    finish(g.node(node));
+    return;
+  }
+  for (const int a : g.arcs_of(node)) {
+    const AndArc& arc = g.arc(a);
+    const PartSet& m = g.node(arc.moving);
+    const PartSet& s = g.node(arc.still);
+    if (m.size() == 1 && s.size() == 1) {
+      finish(g.node(node));
+      continue;
+    }
+    const int single = m.size() == 1 ? arc.moving : arc.still;
+    const int rest = single == arc.moving ? arc.still : arc.moving;
+    removed.push_back(g.node(single).first());
+    enumerate(g, rest, removed, out, cap);
+    removed.pop_back();
+  }
+}
+
+TEST_P(LinearExamples, TheGlobalExpressionsAloneRegenerateTheGraph) {
+  const Loaded l = load_file(std::string(GRASP_DATA_DIR "/assemblies/") + GetParam());
+  for (PeKind kind : {PeKind::contact, PeKind::descriptive}) {
+    PlanRequest rq;
+    rq.method = Method::linear;
+    rq.linear = {kind, PeScope::global};
+    PlanningContext ctx(l.assembly, l.graph, rq);
+    LinearDecomposer d(ctx);
+    GeometricSeparability sep(ctx);
+    const PlanResult r = plan(ctx, d, sep);
+    const std::string json = write_precedence_json(precedence_file(d, ctx, GetParam()));
+    const PrecedenceFile f = parse_precedence_json(json, "round trip");
+    std::int64_t evaluations = 0;
+    const AndOrGraph g = regenerate_linear_graph(f, &evaluations);
+    EXPECT_TRUE(arcs_of(g) == arcs_of(r.graph)) << GetParam() << difference(arcs_of(g), arcs_of(r.graph));
+    EXPECT_EQ(g.tree_count_string(), r.graph.tree_count_string());
+    EXPECT_EQ(g.node_count(), r.graph.node_count());
+    // Written again, the same bytes.
+    EXPECT_EQ(write_precedence_json(f), json);
+    if (kind != PeKind::descriptive || r.graph.tree_count() > 100000) continue;
+    Enumerated e;
+    std::vector<int> removed;
+    enumerate(g, 0, removed, e, 100000);
+    EXPECT_EQ(std::to_string(e.sequences), g.tree_count_string());
+    const int n = l.graph.part_count;
+    for (int p = 0; p < n; ++p) {
+      EXPECT_EQ(sequences_adding_last(g, p).get_si(), e.last[p]) << GetParam() << " part " << p;
+      for (int q = 0; q < n; ++q) {
+        if (p == q) continue;
+        EXPECT_EQ(sequences_adding_before(g, p, q).get_si(), (e.before[{p, q}]))
+            << GetParam() << " parts " << p << ", " << q;
+      }
+    }
+  }
+}
+
+TEST(PrecedenceFile, BadFilesNameTheProblem) {
+  const auto message = [](const std::string& text) {
+    try {
+      (void)parse_precedence_json(text, "f.json");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("{").find("not a precedence-expression file"), std::string::npos);
+  EXPECT_NE(message(R"({"format": "other"})").find("expected \"format\""), std::string::npos);
+  const std::string head =
+      R"({"format": "grasp-precedence-expressions", "version": 1, "parts": ["a", "b"],)"
+      R"( "neighbours": [[1], [0]], "expressions": )";
+  EXPECT_NE(message(head + R"([{"part": 5, "movable": []}]})").find("expression 1: part index"),
+            std::string::npos);
+  EXPECT_NE(message(head + R"([{"part": 0, "movable": [{"none_of": [2], "all_of": [],)"
+                           R"( "one_of": [], "motion": {"type": "unspecified"}}]}]})")
+                .find("expression 1: part index out of range (2 parts)"),
+            std::string::npos);
+  // Simple expressions cannot decide a stuck part: regeneration says which.
+  const PrecedenceFile f = parse_precedence_json(head + "[]}", "f.json");
+  try {
+    (void)regenerate_linear_graph(f);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("do not decide whether 'b' can be removed from {a, b}"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// Fig. 6.5(c): a board with N chips on it, every order valid. Board: the cells z = 0 of an
+// (2N + 1) × 3 × 2 grid; chip i: the cell (2i + 1, 1, 1), apart from the others. The linear graph
+// holds the board with every non-empty subset of chips: 2^N − 1 nodes with two parts or more.
+// In a node of the board and k chips the board's rest is k unconnected chips (not asked unless
+// k = 1, where the node is one split, asked once: the chip), so MOVABLE is asked k times.
+// Without expressions: Σ_k k·C(N, k) = N·2^(N−1) geometric calls. With any kind and scope the
+// N questions at the root find every chip free upwards, its only neighbour the board, which
+// stays put (it is the largest part): those answers decide every later question, N calls in all.
+TEST(LinearMethod, Figure65cBoardWithChips) {
+  for (int chips = 2; chips <= (kReduced ? 5 : 8); ++chips) {
+    test::VoxelAssembly v;
+    v.dims = {2 * chips + 1, 3, 2};
+    v.owner.assign(static_cast<std::size_t>(v.dims[0] * v.dims[1] * v.dims[2]), -1);
+    for (int x = 0; x < v.dims[0]; ++x)
+      for (int y = 0; y < 3; ++y) v.owner[v.index(x, y, 0)] = 0;
+    for (int i = 0; i < chips; ++i) v.owner[v.index(2 * i + 1, 1, 1)] = i + 1;
+    v.parts = chips + 1;
+    const test::TempDir dir("grasp_linear_chips");
+    const Loaded l = load_file(dir.file("board.obj", test::to_obj(v)));
+    for (const Mode& m : all_modes()) {
+      const PlanResult r = plan_linear(l, m, MotionModel::hybrid);
+      const std::int64_t want = m.pe == PeKind::none ? chips * (std::int64_t{1} << (chips - 1))
+                                                      : chips;
+      EXPECT_EQ(r.stats.expand.linear.geometric_calls, want)
+          << chips << " chips, pe " << to_string(m.pe) << " " << to_string(m.scope);
+      EXPECT_EQ(r.graph.node_count(), (1 << chips) - 1 + chips + 1);  // + single chips, board
+      // Every order of the chips: N! sequences (the last chip and the board join together).
+      mpz_class orders = 1;
+      for (int k = 2; k <= chips; ++k) orders *= k;
+      EXPECT_EQ(r.graph.tree_count(), orders);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Bundled, LinearExamples,
+                         ::testing::Values("simple.grasp.json", "blocks.obj", "crate.grasp.json",
+                                           "clevis.grasp.json", "transmission-11.grasp.json",
+                                           "model-engine-12.grasp.json", "doorbell-17.grasp.json"),
+                         [](const ::testing::TestParamInfo<std::string>& i) {
+                           std::string s = i.param;
+                           for (char& c : s)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return s;
+                         });
+
+TEST(LinearMethod, EveryModeBuildsTheBruteForceGraphOnRandomVoxelAssemblies) {
+  const int cases = kReduced ? 20 : 100;
+  std::size_t arcs = 0;
+  for (int c = 0; c < cases; ++c) {
+    const std::array<int, 3> dims{3, 3, 2 + c % 3};
+    const test::VoxelAssembly v =
+        test::random_voxel_partition(static_cast<std::uint64_t>(7100 + c), dims, 3 + c % 6, 0.8);
+    const test::TempDir dir("grasp_linear");
+    const Loaded l = load_file(dir.file("v.obj", test::to_obj(v)));
+    for (MotionModel m : {MotionModel::translations, MotionModel::hybrid})
+      arcs += expect_all_modes_equal(l, m, "voxel case " + std::to_string(c)).size();
+  }
+  EXPECT_GT(arcs, static_cast<std::size_t>(cases) * 4);
+}
+
+}  // namespace
+}  // namespace grasp
