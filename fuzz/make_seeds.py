@@ -16,7 +16,7 @@ import shutil
 import struct
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-CORPUS = ROOT / "build-fuzz" / "seeds"
+CORPUS = ROOT / "build-asan" / "seeds"
 LIMIT = 64 * 1024
 FORMATS = {
     "obj": [".obj"], "stl": [".stl"], "ply": [".ply"], "gltf": [".gltf"], "glb": [".glb"],

@@ -100,17 +100,34 @@ class Reader {
     const json& t = field(j, "type", where);
     if (!t.is_string()) fail(where, "motion type must be a string");
     const std::string type = t.get<std::string>();
+    // The factories check and normalise; the written unit vectors are kept bit for bit (a
+    // second normalisation could move their last bits), so that the file reads back as written.
+    const auto unit = [&](const Vec3& given, const Vec3& normalised) {
+      return (given - normalised).norm() <= 1e-12 ? given : normalised;
+    };
     try {
-      if (type == "translation") return Motion::translation(vec(field(j, "direction", where), where));
-      if (type == "twist")
-        return Motion::twist(vec(field(j, "axis_point", where), where),
-                             vec(field(j, "axis", where), where),
-                             number(field(j, "pitch", where), where));
-      if (type == "rotation")
-        return Motion::rotation(vec(field(j, "axis_point", where), where),
-                                vec(field(j, "axis", where), where),
-                                number(field(j, "angle", where), where),
-                                vec(field(j, "exit", where), where));
+      if (type == "translation") {
+        const Vec3 d = vec(field(j, "direction", where), where);
+        Motion m = Motion::translation(d);
+        m.direction = unit(d, m.direction);
+        return m;
+      }
+      if (type == "twist") {
+        const Vec3 axis = vec(field(j, "axis", where), where);
+        Motion m = Motion::twist(vec(field(j, "axis_point", where), where), axis,
+                                 number(field(j, "pitch", where), where));
+        m.axis = unit(axis, m.axis);
+        return m;
+      }
+      if (type == "rotation") {
+        const Vec3 axis = vec(field(j, "axis", where), where);
+        const Vec3 exit = vec(field(j, "exit", where), where);
+        Motion m = Motion::rotation(vec(field(j, "axis_point", where), where), axis,
+                                    number(field(j, "angle", where), where), exit);
+        m.axis = unit(axis, m.axis);
+        m.exit = unit(exit, m.exit);
+        return m;
+      }
       if (type == "path") {
         std::vector<PathPose> poses;
         const json& ps = field(j, "poses", where);

@@ -283,9 +283,18 @@ std::set<ArcKey> expect_all_modes_equal(const Loaded& l, MotionModel motions,
 
 class LinearExamples : public ::testing::TestWithParam<std::string> {};
 
+// The examples whose linear graphs take seconds per mode (Release only), and whose full
+// generate-and-test graph is not compared (the brute force is).
+bool larger(const std::string& file) {
+  return file.rfind("doorbell.", 0) == 0 || file.rfind("transmission-21", 0) == 0 ||
+         file.rfind("model-engine-30", 0) == 0 || file.rfind("bearing", 0) == 0;
+}
+
 TEST_P(LinearExamples, EveryModeBuildsTheBruteForceGraph) {
+  if (kReduced && larger(GetParam())) GTEST_SKIP() << "Release only: a larger linear graph";
   const Loaded l = load_file(std::string(GRASP_DATA_DIR "/assemblies/") + GetParam());
   const std::set<ArcKey> linear = expect_all_modes_equal(l, MotionModel::hybrid, GetParam());
+  if (larger(GetParam())) return;
   // And it is the one-part part of the generate-and-test graph, reached from the root by
   // one-part arcs.
   PlanRequest rq;
@@ -356,6 +365,7 @@ void enumerate(const AndOrGraph& g, int node, std::vector<int>& removed, Enumera
 }
 
 TEST_P(LinearExamples, TheGlobalExpressionsAloneRegenerateTheGraph) {
+  if (kReduced && larger(GetParam())) GTEST_SKIP() << "Release only: a larger linear graph";
   const Loaded l = load_file(std::string(GRASP_DATA_DIR "/assemblies/") + GetParam());
   for (PeKind kind : {PeKind::contact, PeKind::descriptive}) {
     PlanRequest rq;
@@ -372,8 +382,8 @@ TEST_P(LinearExamples, TheGlobalExpressionsAloneRegenerateTheGraph) {
     EXPECT_TRUE(arcs_of(g) == arcs_of(r.graph)) << GetParam() << difference(arcs_of(g), arcs_of(r.graph));
     EXPECT_EQ(g.tree_count_string(), r.graph.tree_count_string());
     EXPECT_EQ(g.node_count(), r.graph.node_count());
-    // Written again, the same bytes.
-    EXPECT_EQ(write_precedence_json(f), json);
+    // Written again, the same bytes (compared quietly: the texts are long).
+    EXPECT_TRUE(write_precedence_json(f) == json) << GetParam() << ": the file reads back changed";
     if (kind != PeKind::descriptive || r.graph.tree_count() > 100000) continue;
     Enumerated e;
     std::vector<int> removed;
@@ -457,10 +467,50 @@ TEST(LinearMethod, Figure65cBoardWithChips) {
   }
 }
 
+// Fig. 6.5(b): N − 1 plates stacked in a box, one part removable at a time. Box: a 3 × 3 × N cup
+// (the base z = 0 and the ring of eight cells around the centre column above it); plate i
+// (i = 1 … N − 1): the centre cell at height i, touching the walls and the plates i ± 1. Only
+// the top plate can leave (upwards). As in the thesis the box cannot: here it is glued to plate
+// 1 (a declared fixed pair, so {box, plate 1} is a unit that is never taken apart), which keeps
+// it from sliding off the stack. Every plate touches the walls, so every part's rest is connected
+// and MOVABLE is asked of every part of every node B_k = {box, plates 1 … k}, k = N − 1 … 2:
+//   none, and simple of either scope (a movable part is the top plate, removed at once, so a
+//   "movable" is never reused): Σ_{k=2}^{N−1} (k + 1) = N(N + 1)/2 − 3 calls — O(N²);
+//   contact and descriptive of either scope: N calls at the root, then in each B_k one — the new
+//   top plate, whose "blocked" named plate k + 1 (its one neighbour above, a facet group of its
+//   own) — while the box and plate 1 stay decided by their fixed partner and the plates below by
+//   neighbours still there: N + (N − 3) = 2N − 3 calls — O(N).
+TEST(LinearMethod, Figure65bPlatesInABox) {
+  for (int n = 4; n <= (kReduced ? 7 : 12); ++n) {
+    test::VoxelAssembly v;
+    v.dims = {3, 3, n};
+    v.owner.assign(static_cast<std::size_t>(9 * n), 0);
+    for (int z = 1; z < n; ++z) v.owner[v.index(1, 1, z)] = z;
+    v.parts = n;
+    const test::TempDir dir("grasp_linear_plates");
+    Loaded l;
+    l.assembly = load_assembly(dir.file("box.obj", test::to_obj(v))).assembly;
+    l.assembly.fixed.push_back({0, 1, FixedKind::glued});
+    l.graph = complete_assembly(l.assembly);
+    for (const Mode& m : all_modes()) {
+      const PlanResult r = plan_linear(l, m, MotionModel::hybrid);
+      const bool reuses = m.pe == PeKind::contact || m.pe == PeKind::descriptive;
+      const std::int64_t want = reuses ? 2 * n - 3 : n * (n + 1) / 2 - 3;
+      EXPECT_EQ(r.stats.expand.linear.geometric_calls, want)
+          << n << " parts, pe " << to_string(m.pe) << " " << to_string(m.scope);
+      EXPECT_EQ(r.graph.tree_count(), 1) << "one sequence";
+      EXPECT_EQ(r.graph.arc_count(), n - 2);
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Bundled, LinearExamples,
                          ::testing::Values("simple.grasp.json", "blocks.obj", "crate.grasp.json",
                                            "clevis.grasp.json", "transmission-11.grasp.json",
-                                           "model-engine-12.grasp.json", "doorbell-17.grasp.json"),
+                                           "model-engine-12.grasp.json", "doorbell-17.grasp.json",
+                                           "bearing.grasp.json", "bearing-angular.grasp.json",
+                                           "doorbell.grasp.json", "transmission-21.grasp.json",
+                                           "model-engine-30.grasp.json"),
                          [](const ::testing::TestParamInfo<std::string>& i) {
                            std::string s = i.param;
                            for (char& c : s)
