@@ -141,12 +141,18 @@ std::shared_ptr<const PrecedenceExpression> LinearDecomposer::expression_from(
   }
   if (lo.pe == PeKind::simple) return nullptr;  // ?: nothing learned
 
-  // What a path planner's "no" rested on: the answer does not carry its constraining parts
-  // (yet), so all of the rest — the superset rule of Bourjault and Baldwin.
+  // What a path planner's "no" rested on (thesis §6.3.2, Tables 6.6–6.7): with a Constrained
+  // answer, its parts on the other side than p (p cannot leave while they are all there);
+  // after a plain "not movable" (or no answer), all of the rest — the superset rule of
+  // Bourjault and Baldwin.
   PartSet planner(n);
-  if (s.stage == SeparationStage::constrained ||
-      (s.stage == SeparationStage::path_planner && ctx.path_planner() != nullptr))
+  if (s.constrained_first.universe() == n) {
+    planner = s.constrained_first.contains(part) ? s.constrained_second : s.constrained_first;
+    planner &= rest;
+  } else if (s.stage == SeparationStage::constrained ||
+             (s.stage == SeparationStage::path_planner && ctx.path_planner() != nullptr)) {
     planner = rest;
+  }
   PartSet swept(n);
   for (const MotionTrial& t : s.trials) add_blockers(t.blocking, part, swept);
 

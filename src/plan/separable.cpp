@@ -94,10 +94,13 @@ std::optional<Separation> GeometricSeparability::fixed_pair_stage(const PartSet&
 std::optional<Separation> GeometricSeparability::constrained_stage(const PartSet& first,
                                                                    const PartSet& second) const {
   for (const auto& [c1, c2] : constrained_) {
-    if ((c1.is_subset_of(first) && c2.is_subset_of(second)) ||
-        (c1.is_subset_of(second) && c2.is_subset_of(first))) {
-      return Separation::no("constrained by an earlier path-planner answer",
-                            SeparationStage::constrained);
+    const bool straight = c1.is_subset_of(first) && c2.is_subset_of(second);
+    if (straight || (c1.is_subset_of(second) && c2.is_subset_of(first))) {
+      Separation s =
+          Separation::no("constrained by an earlier path-planner answer", SeparationStage::constrained);
+      s.constrained_first = straight ? c1 : c2;
+      s.constrained_second = straight ? c2 : c1;
+      return s;
     }
   }
   return std::nullopt;
@@ -214,11 +217,16 @@ Separation GeometricSeparability::path_stage(const PartSet& first, const PartSet
     case PathAnswer::path:
       return Separation::yes(r.motion, r.moving,
                              "path planner: " + std::string(to_string(r.answer)), kStage);
-    case PathAnswer::constrained:
+    case PathAnswer::constrained: {
       constrained_.emplace_back(r.constrained_first, r.constrained_second);
-      return Separation::no("path planner: constrained by {" + names_of(a, r.constrained_first) +
-                                "} and {" + names_of(a, r.constrained_second) + "}",
-                            kStage);
+      Separation s = Separation::no("path planner: constrained by {" +
+                                        names_of(a, r.constrained_first) + "} and {" +
+                                        names_of(a, r.constrained_second) + "}",
+                                    kStage);
+      s.constrained_first = r.constrained_first;
+      s.constrained_second = r.constrained_second;
+      return s;
+    }
     case PathAnswer::not_movable:
       return Separation::no("path planner: not movable", kStage);
     case PathAnswer::not_known:

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <deque>
 #include <map>
 #include <random>
@@ -22,6 +23,7 @@
 
 #include "grasp/contact/connection_graph.h"
 #include "grasp/io/load.h"
+#include "grasp/plan/path_planner.h"
 #include "grasp/plan/planner.h"
 #include "grasp/plan/precedence_file.h"
 #include "grasp/plan/separable.h"
@@ -500,6 +502,103 @@ TEST(LinearMethod, Figure65bPlatesInABox) {
           << n << " parts, pe " << to_string(m.pe) << " " << to_string(m.scope);
       EXPECT_EQ(r.graph.tree_count(), 1) << "one sequence";
       EXPECT_EQ(r.graph.arc_count(), n - 2);
+    }
+  }
+}
+
+// Path-planner answers that name constraining parts become precedence expressions (thesis
+// §6.3.2, Table 6.6). The product: k balls, each in a closed cavity of a box made of two halves —
+// the lower half H1 holds the ball (floor and walls), the upper half H2 is the ceiling, one cell
+// above the ball — and m chips on the lid. A ball is locally free (upwards) and every motion
+// SEPARABLE tries hits the box: PATH-PLAN is asked, and the truth is that it cannot leave while
+// both halves are there. Chips come off first in any order (2^m subsets), then H2, then the
+// balls. A planner that answers only "no" is asked about every ball in each of the 2^m
+// subassemblies holding both halves — k·2^m questions — without precedence expressions; one that
+// names {H1, H2} is asked once per ball — k — whatever the expressions, the answer's
+// expression (or SEPARABLE's own memo of Constrained answers) deciding the other subassemblies.
+// With a plain "no", global expressions can only reuse it in larger subassemblies (the superset
+// rule): between the two.
+class CageOracle final : public PathPlanner {
+ public:
+  CageOracle(int h1, int h2, bool name_parts) : h1_(h1), h2_(h2), name_(name_parts) {}
+  [[nodiscard]] std::string_view name() const override { return "cage oracle"; }
+  PathResult query(const PathQuery& q) override {
+    ++queries;
+    PathResult r;
+    const bool first_alone = q.first.size() == 1;
+    const PartSet& other = first_alone ? q.second : q.first;
+    if ((q.first.size() == 1 || q.second.size() == 1) && other.contains(h1_) &&
+        other.contains(h2_)) {
+      if (!name_) {
+        r.answer = PathAnswer::not_movable;
+        return r;
+      }
+      r.answer = PathAnswer::constrained;
+      PartSet halves = PartSet::of(other.universe(), {h1_, h2_});
+      r.constrained_first = first_alone ? q.first : halves;
+      r.constrained_second = first_alone ? halves : q.second;
+      return r;
+    }
+    ++unexpected;
+    return r;  // not known
+  }
+  int queries = 0, unexpected = 0;
+
+ private:
+  int h1_, h2_;
+  bool name_;
+};
+
+TEST(LinearMethod, ConstrainingAnswersBecomeExpressions) {
+  for (const auto& [balls, chips] : {std::pair{1, 2}, std::pair{2, 3}, std::pair{3, 4}}) {
+    const int width = 2 * std::max(balls, chips) + 1;
+    test::VoxelAssembly v;
+    v.dims = {width, 3, 5};
+    v.owner.assign(static_cast<std::size_t>(width * 3 * 5), -1);
+    const int h1 = 0, h2 = 1;
+    for (int x = 0; x < width; ++x)
+      for (int y = 0; y < 3; ++y) {
+        for (int z = 0; z < 3; ++z) v.owner[v.index(x, y, z)] = h1;
+        v.owner[v.index(x, y, 3)] = h2;
+      }
+    for (int i = 0; i < balls; ++i) {
+      v.owner[v.index(2 * i + 1, 1, 1)] = 2 + i;  // the ball
+      v.owner[v.index(2 * i + 1, 1, 2)] = -1;     // the space above it
+    }
+    for (int j = 0; j < chips; ++j) v.owner[v.index(2 * j + 1, 1, 4)] = 2 + balls + j;
+    v.parts = 2 + balls + chips;
+    const test::TempDir dir("grasp_linear_cage");
+    const Loaded l = load_file(dir.file("cage.obj", test::to_obj(v)));
+    const std::int64_t plain = static_cast<std::int64_t>(balls) << chips;
+    std::string graph;
+    for (const bool name_parts : {false, true}) {
+      for (const Mode& m : all_modes()) {
+        CageOracle oracle(h1, h2, name_parts);
+        PlanRequest rq;
+        rq.method = Method::linear;
+        rq.linear = {m.pe, m.scope};
+        rq.path_planner = &oracle;
+        const PlanResult r = plan(l.assembly, l.graph, rq);
+        const std::string what = std::to_string(balls) + " balls, " + std::to_string(chips) +
+                                 " chips, pe " + std::string(to_string(m.pe)) + " " +
+                                 std::string(to_string(m.scope)) +
+                                 (name_parts ? ", naming" : ", yes/no");
+        EXPECT_EQ(oracle.unexpected, 0) << what;
+        EXPECT_EQ(r.stats.separable.path_queries, oracle.queries) << what;
+        if (name_parts) {
+          EXPECT_EQ(oracle.queries, balls) << what;
+        } else if (m.pe == PeKind::none || m.scope == PeScope::local) {
+          EXPECT_EQ(oracle.queries, plain) << what;
+        } else {
+          EXPECT_LE(oracle.queries, plain) << what;
+          EXPECT_GE(oracle.queries, balls) << what;
+        }
+        // The same graph whatever the answers' form and the expressions.
+        std::string key;
+        for (const ArcKey& a : arcs_of(r.graph)) key += text_of(a.first) + text_of(a.second);
+        if (graph.empty()) graph = key;
+        EXPECT_TRUE(key == graph) << what;
+      }
     }
   }
 }

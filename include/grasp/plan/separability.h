@@ -61,6 +61,10 @@ struct Separation {
   // The motions swept, in the order tried, with their blocking pairs (the last one is the
   // separating motion when the answer was decided by a sweep).
   std::vector<MotionTrial> trials;
+  // When a path planner's Constrained answer decided it (now or remembered): the subsets of
+  // the first and of the second set that no path separates (thesis §3.5); otherwise empty sets
+  // of universe 0.
+  PartSet constrained_first, constrained_second;
 
   [[nodiscard]] static Separation yes(Motion m, MovingSide moving, std::string reason = {},
                                       SeparationStage stage = SeparationStage::other) {
