@@ -18,18 +18,20 @@
 //   global      every expression of p's list in order (fig. 6.4), else the geometry, whose
 //               answer joins the list.
 // What the geometry's answer (a grasp::Separation with every motion swept and its blocking
-// pairs) becomes, by kind (docs/planning.md, "Precedence expressions", says why each is sound):
-//   movable       local: T.  global: "none of D present", D the parts of the root that block p
-//                 along the motion found (extra sweeps against the parts outside S; the rest of
-//                 the root when the motion cannot be swept, i.e. "a subset of S").
+// pairs) becomes, by kind — each also asking for the same moving side, because SEPARABLE moves
+// the side without the largest part (docs/planning.md, "Linear sequences and precedence
+// expressions", says why each is sound):
+//   movable       T with the same neighbours; global: and none of the motion's blockers in the
+//                 whole product (extra sweeps against the parts outside S), no other neighbour.
 //   not movable   simple: nothing (?).
 //                 contact: F while all of C(p, S) are present — p's neighbours in S, the parts
-//                 its motions were swept into, the path planner's constraining parts.
-//                 descriptive: F while one part of every facet group of p's freedom cone, and
-//                 all the path planner's parts, are present; T once every blocker of one swept
-//                 motion is gone (global: blockers in the root).
-//                 global (both): also "no other neighbour of p present", because the motions
-//                 SEPARABLE tries depend on the neighbours there are.
+//                 its motions were swept into, the path planner's constraining parts (all of the
+//                 rest after a plain "no").
+//                 descriptive: F while one part of every facet group of p's freedom cone (its
+//                 neighbours grouped by contact normal), one blocker of every swept motion and
+//                 the path planner's parts are present; T once every blocker of one swept motion
+//                 is gone, with the same neighbours.
+//                 global (both): "blocked" also asks for no other neighbour of p.
 // A split whose answer came from an expression carries that expression's motion.
 // Precedence expressions need a SeparabilityTest whose geometric() is true; with any other
 // (mocks) the method asks the test every time, as with kind none.
