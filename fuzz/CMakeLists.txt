@@ -11,6 +11,14 @@ foreach(format IN LISTS GRASP_FUZZ_FORMATS)
   target_link_options(grasp_fuzz_${format} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
+# The parent's side of isolation, in process: the deserialiser and the header checks.
+add_executable(grasp_fuzz_isolation isolation_fuzzer.cpp)
+target_include_directories(grasp_fuzz_isolation PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(grasp_fuzz_isolation PRIVATE
+                           GRASP_FUZZ_DATA_DIR="${PROJECT_SOURCE_DIR}/data/assemblies")
+target_link_libraries(grasp_fuzz_isolation PRIVATE grasp::io grasp_warnings)
+target_link_options(grasp_fuzz_isolation PRIVATE -fsanitize=fuzzer)
+
 add_executable(grasp_fuzz_pipeline pipeline_fuzzer.cpp)
 target_link_libraries(grasp_fuzz_pipeline PRIVATE grasp::core grasp_warnings)
 target_link_options(grasp_fuzz_pipeline PRIVATE -fsanitize=fuzzer)
@@ -27,7 +35,7 @@ if(GRASP_BUILD_TESTS)
                                    ${seeds} --work ${CMAKE_BINARY_DIR}/fuzz-corpus
                                    --findings ${CMAKE_BINARY_DIR}/fuzz-findings)
   set_tests_properties(fuzz.seeds PROPERTIES FIXTURES_SETUP fuzz_seeds LABELS fuzz)
-  foreach(target IN LISTS GRASP_FUZZ_FORMATS ITEMS pipeline)
+  foreach(target IN LISTS GRASP_FUZZ_FORMATS ITEMS isolation pipeline)
     add_test(NAME fuzz.${target}
              COMMAND grasp_fuzz_${target} ${CMAKE_BINARY_DIR}/fuzz-corpus/${target}
                      ${seeds}/${target} -max_total_time=${GRASP_FUZZ_SECONDS} -timeout=5

@@ -115,9 +115,18 @@ def main():
             continue
         if extra.exists():
             shutil.rmtree(extra)
-        for fmt in list(FORMATS) + ["pipeline"]:
+        for fmt in list(FORMATS) + ["isolation", "pipeline"]:
             (extra / fmt).mkdir(parents=True)
-    for fmt in list(FORMATS) + ["pipeline"]:
+    # The isolation target: one selector byte, then a PLY, GLB or BREP beginning (modes 1–3);
+    # mode 0 damages messages made at start-up, so "0 0" (the crate, intact) seeds it.
+    isolation = CORPUS / "isolation"
+    isolation.mkdir()
+    (isolation / "message").write_bytes(b"\x00\x00")
+    (isolation / "message-cut").write_bytes(b"\x00\x01" + struct.pack("<I", 0x80000000 | 200) + b"\x00")
+    for mode, fmt in ((1, "ply"), (2, "glb"), (3, "brep")):
+        for path in sorted((CORPUS / fmt).iterdir()):
+            (isolation / f"{fmt}-{path.name}").write_bytes(bytes([mode]) + path.read_bytes())
+    for fmt in list(FORMATS) + ["isolation", "pipeline"]:
         print(f"{fmt}: {len(list((CORPUS / fmt).iterdir()))} seeds")
 
 
