@@ -144,6 +144,9 @@ void PrecedenceExpression::add_sufficient(Sufficient term) {
     throw Error("precedence expression: part set of another assembly");
   // "one of" is implied when one of its parts is required anyway.
   if (term.one_of.intersects(term.all_of)) term.one_of = PartSet(n);
+  // A term with the condition of an earlier one is never the one that holds first: dropped.
+  for (const Sufficient& t : sufficient_)
+    if (t.absent == term.absent && t.all_of == term.all_of && t.one_of == term.one_of) return;
   sufficient_.push_back(std::move(term));
 }
 

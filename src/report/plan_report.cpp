@@ -479,6 +479,13 @@ void write_plan_text(std::ostream& out, const Assembly& a, const PlanResult& r,
       << count(s.sweeps.hits, "cache hit") << "), "
       << count(s.separable.path_queries, "path-planner query") << ", " << people_seconds(s.seconds)
       << ".\n";
+  if (context.method == Method::linear) {
+    const LinearStats& l = s.expand.linear;
+    out << "Linear sequences: precedence expressions (" << to_string(context.linear.pe) << ", "
+        << to_string(context.linear.scope) << ") decided " << l.pe_hits << " of "
+        << count(l.movable_calls, "question") << "; " << l.geometric_calls
+        << " asked the geometry.\n";
+  }
 }
 
 void write_plan_dot(std::ostream& out, const Assembly& a, const AndOrGraph& g) {

@@ -1181,8 +1181,15 @@ TEST(CliSequences, EmittedExpressionsAnswerWithoutGeometry) {
   const nlohmann::json plan = nlohmann::json::parse(p.out);
   EXPECT_EQ(plan["stats"]["linear"]["pe"], "descriptive");
   EXPECT_EQ(plan["stats"]["linear"]["pe_scope"], "global");
-  ASSERT_EQ(run_cli({"plan", crate(), "--method", "linear", "--emit-pes", text, "-q"}).status,
-            0);
+  const RunResult w = run_cli({"plan", crate(), "--method", "linear", "--emit-pes", text, "-q"});
+  ASSERT_EQ(w.status, 0) << w.err;
+  // The words end with what the expressions saved: 13 questions on the crate, 5 to the geometry
+  // (the rest decided by expressions), as the JSON's counts say.
+  expect_matches(w.out,
+                 "\nLinear sequences: precedence expressions \\(descriptive, global\\) decided 8 "
+                 "of 13 questions; 5 asked the geometry\\.\n$");
+  EXPECT_EQ(plan["stats"]["linear"]["movable_calls"], 13);
+  EXPECT_EQ(plan["stats"]["linear"]["geometric_calls"], 5);
   // One readable line per expression, each for a part of the crate.
   std::ifstream in(text);
   const std::string words((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
