@@ -64,7 +64,7 @@ struct PlanArgs {
   std::string method = "generate-test";
   std::string motions = "hybrid";
   bool no_connected = false;
-  std::string pe = "descriptive";   // --method linear's precedence expressions (thesis ch. 6)
+  std::string pe = "descriptive";  // --method linear's precedence expressions (thesis ch. 6)
   std::string pe_scope = "global";
   std::optional<std::string> emit_pes;  // --method linear: the global expressions (JSON or text)
   std::string graph = "full";
@@ -74,8 +74,10 @@ struct PlanArgs {
   std::optional<std::string> dot;
   std::optional<std::string> html;  // the self-contained 3-D report (docs/report.md)
   bool allow_interference = false;
-  std::optional<std::string> up;  // unset: the file's up axis (glTF: +y), else +z
+  std::optional<std::string> up;          // unset: the file's up axis (glTF: +y), else +z
   std::string prefer = "reorientations";  // which AND-tree is shown (docs/planning.md)
+  bool stable = false;                    // every subassembly must stand under gravity (−up)
+  std::vector<std::string> base;          // --stable: the parts the fixture holds (names)
 };
 
 // A planning run as `grasp plan` makes it: the file loaded, its contacts (interference refused

@@ -129,6 +129,15 @@ void add_plan_command(CLI::App& app, PlanArgs& args) {
                   "parallel first), file-order (parts in the order the file lists them)")
       ->check(CLI::IsMember({"reorientations", "depth", "file-order"}))
       ->capture_default_str();
+  cmd->add_flag("--stable", args.stable,
+                "Keep only subassemblies that stand under gravity (down: -up) where they are in "
+                "the product, each part held up through its contacts by a base part (a "
+                "necessary condition: no friction, no tipping)");
+  cmd->add_option("--base", args.base,
+                  "--stable: the parts a fixture holds (default: the parts on the product's "
+                  "lowest plane)")
+      ->type_name("P,Q")
+      ->delimiter(',');
   cmd->add_flag("--allow-interference", args.allow_interference,
                 "Plan even when parts interpenetrate (they are reported as warnings)");
   cmd->add_flag("-q,--quiet", args.input.quiet,
@@ -148,11 +157,16 @@ PlanRequest plan_request(const PlanArgs& args) {
   request.decompose.connected = !args.no_connected;
   request.linear.pe = parse_pe_kind(args.pe);
   request.linear.scope = parse_pe_scope(args.pe_scope);
-  if (args.emit_pes && (request.method != Method::linear || request.linear.scope != PeScope::global ||
-                        request.linear.pe == PeKind::none))
-    throw UsageError("--emit-pes writes the global precedence expressions of --method linear "
-                     "(with --pe-scope global and --pe simple, contact or descriptive)");
+  if (args.emit_pes &&
+      (request.method != Method::linear || request.linear.scope != PeScope::global ||
+       request.linear.pe == PeKind::none))
+    throw UsageError(
+        "--emit-pes writes the global precedence expressions of --method linear "
+        "(with --pe-scope global and --pe simple, contact or descriptive)");
   request.prefer = parse_sequence_preference(args.prefer);
+  request.stability.on = args.stable;
+  if (!args.base.empty() && !args.stable)
+    throw UsageError("--base names the parts the fixture holds for --stable; add --stable");
   if (args.contact.tolerance) request.tolerance = *args.contact.tolerance;
   if (args.up) {
     try {
@@ -185,6 +199,16 @@ std::unique_ptr<PlanRun> run_planner(const PlanArgs& args, PlanRequest request,
 
   std::vector<std::string> names;
   for (const Part& p : assembly.parts) names.push_back(p.name);
+  for (const std::string& b : args.base) {
+    const int k = assembly.find_part(b);
+    if (k < 0) {
+      std::string known;
+      for (const std::string& n : names) known += (known.empty() ? "" : ", ") + ("'" + n + "'");
+      throw UsageError("--base: no part '" + b + "' in " + args.input.file + " (parts: " + known +
+                       ")");
+    }
+    request.stability.base.push_back(k);
+  }
   // The person answering `ask` reads the questions on standard error, so that --json - stays
   // clean.
   std::unique_ptr<PathPlanner> path_planner =
@@ -206,8 +230,8 @@ std::unique_ptr<PlanRun> run_planner(const PlanArgs& args, PlanRequest request,
     run.result = plan(context, *decomposer, separability);
     std::signal(SIGINT, previous == SIG_ERR ? SIG_DFL : previous);
     if (args.emit_pes)
-      run.expressions = precedence_file(dynamic_cast<const LinearDecomposer&>(*decomposer),
-                                        context, args.input.file);
+      run.expressions = precedence_file(dynamic_cast<const LinearDecomposer&>(*decomposer), context,
+                                        args.input.file);
   }
   for (const std::string& w : run.result.warnings) console.warning(w);
   if (run.result.status == ExpandStatus::interrupted)
@@ -253,7 +277,8 @@ int run_plan(const PlanArgs& args, const Console& console) {
                                                     html_inputs(args.input), warnings)));
   }
   if (pes.file.is_open() && run.expressions) {
-    const bool as_json = pes.name.size() >= 5 && pes.name.compare(pes.name.size() - 5, 5, ".json") == 0;
+    const bool as_json =
+        pes.name.size() >= 5 && pes.name.compare(pes.name.size() - 5, 5, ".json") == 0;
     write_output(pes, as_json ? write_precedence_json(*run.expressions)
                               : write_precedence_text(*run.expressions));
   }

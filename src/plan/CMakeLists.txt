@@ -10,6 +10,7 @@ add_library(grasp_plan
   precedence.cpp
   linear.cpp
   precedence_file.cpp
+  stability.cpp
   expand.cpp
   path_planner.cpp
   separable.cpp

@@ -1,10 +1,12 @@
 #include "grasp/plan/expand.h"
 
 #include <functional>
+#include <optional>
 #include <unordered_map>
 #include <utility>
 
 #include "grasp/model/error.h"
+#include "grasp/plan/stability.h"
 
 namespace grasp {
 
@@ -16,7 +18,9 @@ class Expander {
       : context_(decomposer.context()),
         decomposer_(decomposer),
         separability_(separability),
-        r_(result) {}
+        r_(result) {
+    if (context_.request().stability.on) stability_.emplace(context_);
+  }
 
   // EXPAND(A) of fig. 3.7: every feasible partitioning becomes an arc, both children expanded.
   void full(int node) {
@@ -74,10 +78,23 @@ class Expander {
         : e_(e), take_(std::move(take)) {}
     bool feasible(FeasiblePartition&& p) override {
       ++seen;
+      if (e_.stability_) {
+        // Both sides are subassemblies of the graph: each must stand (--stable).
+        PartSet fall = e_.stability_->falling(p.still);
+        const bool still_falls = !fall.empty();
+        if (!still_falls) fall = e_.stability_->falling(p.moving);
+        if (!fall.empty()) {
+          ++e_.r_.stats.unstable;
+          if (!refused) refused = ExpandResult::Refusal{still_falls ? p.moving : p.still, fall};
+          return true;
+        }
+      }
+      ++kept;
       return take_(std::move(p));
     }
     void progress(std::uint64_t in_node) override { e_.report(in_node); }
-    std::size_t seen = 0;
+    std::size_t seen = 0, kept = 0;
+    std::optional<ExpandResult::Refusal> refused;
 
    private:
     Expander& e_;
@@ -104,7 +121,10 @@ class Expander {
     NodeSink sink(*this, std::move(take));
     DecomposeOutcome d = decomposer_.decompose(parts, separability_, sink);
     ++r_.stats.nodes_expanded;
-    if (sink.seen == 0 && !d.interrupted && !d.stopped && !stopped_) r_.stuck.push_back(parts);
+    if (sink.kept == 0 && !d.interrupted && !d.stopped && !stopped_) {
+      r_.stuck.push_back(parts);
+      if (sink.refused) r_.unstable_only.emplace(parts, *sink.refused);
+    }
     r_.stats.candidates += d.stats.candidates;
     r_.stats.partition += d.stats.partition;
     r_.stats.linear += d.stats.linear;
@@ -130,6 +150,7 @@ class Expander {
   Decomposer& decomposer_;
   SeparabilityTest& separability_;
   ExpandResult& r_;
+  std::optional<Stability> stability_;
   std::unordered_map<int, bool> expanded_;
   std::unordered_map<PartSet, bool, PartSetHash> failed_;
   std::unordered_map<PartSet, int, PartSetHash> solved_;

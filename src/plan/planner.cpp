@@ -12,6 +12,7 @@
 #include "grasp/plan/decomposer.h"
 #include "grasp/plan/partitionings.h"
 #include "grasp/plan/separable.h"
+#include "grasp/plan/stability.h"
 
 namespace grasp {
 
@@ -164,7 +165,8 @@ AssemblyAnalysis analyse_assembly(const Assembly& assembly, const AnalysisOption
   for (std::string& w : guessed_thread_warnings(assembly, an.graph))
     an.warnings.push_back(assembly.source + ": " + std::move(w));
   co.progress = phase("interference");
-  an.interferences = unexplained_interferences(assembly, an.graph, find_interferences(assembly, co));
+  an.interferences =
+      unexplained_interferences(assembly, an.graph, find_interferences(assembly, co));
   an.seconds = seconds_since(t0);
   if (an.interferences.empty()) return an;
   std::string list;
@@ -188,12 +190,23 @@ PlanResult plan(PlanningContext& context, Decomposer& decomposer, SeparabilityTe
   if (&decomposer.context() != &context)
     throw Error("plan: the decomposer was made for another planning context");
   ExpandResult e = expand(decomposer, separability);
+  std::optional<PlanResult::StabilityUsed> stability_used;
+  if (context.request().stability.on && context.has_geometry()) {
+    const Stability stability(context);
+    stability_used = PlanResult::StabilityUsed{stability.base(), stability.gravity()};
+    const PartSet fall = stability.falling(PartSet::all(context.part_count()));
+    if (!fall.empty())
+      e.warnings.push_back("--stable: the assembled product itself does not stand: " +
+                           names_of(context.assembly(), fall) +
+                           " rest on no base part (is the up axis right? --up, --base)");
+  }
 
   PlanResult r;
   r.graph = std::move(e.graph);
   r.status = e.status;
   r.reason = std::move(e.reason);
   r.warnings = std::move(e.warnings);
+  r.stability = std::move(stability_used);
   {
     const UpAxis up = context.request().up.value_or(
         context.has_geometry() ? context.assembly().up.value_or(UpAxis::plus_z) : UpAxis::plus_z);
@@ -214,7 +227,14 @@ PlanResult plan(PlanningContext& context, Decomposer& decomposer, SeparabilityTe
     const PartSet* smallest = nullptr;
     for (const PartSet& s : e.stuck)
       if (smallest == nullptr || s.size() < smallest->size()) smallest = &s;
-    if (smallest != nullptr && context.has_geometry()) {
+    const auto refused =
+        smallest == nullptr ? e.unstable_only.end() : e.unstable_only.find(*smallest);
+    if (refused != e.unstable_only.end() && context.has_geometry()) {
+      r.reason = names_of(context.assembly(), *smallest) +
+                 " cannot be taken apart so that both sides stand (--stable): taking " +
+                 names_of(context.assembly(), refused->second.away) + " away leaves " +
+                 names_of(context.assembly(), refused->second.falling) + " without support";
+    } else if (smallest != nullptr && context.has_geometry()) {
       const std::string why =
           explain_stuck(context, dynamic_cast<GeometricSeparability*>(&separability), *smallest);
       r.reason =

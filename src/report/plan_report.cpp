@@ -276,6 +276,12 @@ ordered_json plan_json(const Assembly& assembly, const PlanResult& r,
                 {"seconds_freedom", number(s.separable.freedom_seconds, 1.0)},
                 {"seconds_sweep", number(s.separable.sweep_seconds, 1.0)},
                 {"seconds_path", number(s.separable.path_seconds, 1.0)}};
+  if (r.stability) {
+    // The stability filter (--stable): its gravity, the base parts and the refusals.
+    j["stability"] = {{"gravity", vec(r.stability->gravity, 1.0)},
+                      {"base", indices(r.stability->base)},
+                      {"refused", s.expand.unstable}};
+  }
   if (context.method == Method::linear) {
     // The linear method's counters (thesis Table 6.5's geometric calls), over all nodes.
     const LinearStats& l = s.expand.linear;
@@ -450,11 +456,10 @@ void write_plan_text(std::ostream& out, const Assembly& a, const PlanResult& r,
           target.empty() ? "the " + count(so_far, "part") + " assembled" : names(a, target);
       if (target.empty()) note.clear();
       out << "  " << k + 1 << ". " << step_words(a, moving, target_words, note, op.motion, up);
-      for (const Interference& i : separated_interferences(context.interferences, op.moving,
-                                                           op.still)) {
-        out << "; " << a.parts[i.a].name << " and " << a.parts[i.b].name
-            << " overlap by about " << people_number(i.depth, output_scale(a))
-            << " in the model (planned through it)";
+      for (const Interference& i :
+           separated_interferences(context.interferences, op.moving, op.still)) {
+        out << "; " << a.parts[i.a].name << " and " << a.parts[i.b].name << " overlap by about "
+            << people_number(i.depth, output_scale(a)) << " in the model (planned through it)";
       }
       out << ".\n";
     }
@@ -479,6 +484,16 @@ void write_plan_text(std::ostream& out, const Assembly& a, const PlanResult& r,
       << count(s.sweeps.hits, "cache hit") << "), "
       << count(s.separable.path_queries, "path-planner query") << ", " << people_seconds(s.seconds)
       << ".\n";
+  if (r.stability) {
+    const Vec3& g = r.stability->gravity;
+    const int k = axis_of(g);
+    const std::string down =
+        k >= 0 ? std::string(g[k] < 0 ? "-" : "+") + "xyz"[k] : people_vec(g, 1.0);
+    out << "Stability (--stable, gravity along " << down << "): held by "
+        << names(a, r.stability->base) << "; "
+        << count(static_cast<long long>(s.expand.unstable), "feasible operation")
+        << " refused because a side would not stand.\n";
+  }
   if (context.method == Method::linear) {
     const LinearStats& l = s.expand.linear;
     out << "Linear sequences: precedence expressions (" << to_string(context.linear.pe) << ", "

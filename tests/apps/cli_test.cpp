@@ -21,6 +21,7 @@
 #include "support/cad_files.h"
 #include "support/files.h"
 #include "support/soup.h"
+#include "support/voxels.h"
 
 extern char** environ;
 
@@ -706,6 +707,58 @@ TEST(CliPlan, WordsInAssemblyOrder) {
             "subassembly operations, depth 4.");
   expect_matches(out[6],
                  "^AND/OR graph: 10 nodes, 6 AND-arcs, 2 AND-trees\\. [0-9]+ SEPARABLE calls");
+}
+
+// --stable: a column of three blocks (part0 at the bottom) stands only while it is built from the
+// bottom up: taking part0 away would leave the other two without support (refused once, at the
+// root), so the one sequence takes part2 off first. Upside down (--up -z) the order turns round.
+TEST(CliPlan, StableKeepsOnlySubassembliesThatStand) {
+  const TempDir dir("grasp_cli_stable");
+  grasp::test::VoxelAssembly v;
+  v.dims = {1, 1, 3};
+  v.owner = {0, 1, 2};
+  v.parts = 3;
+  const std::string column = dir.file("column.obj", grasp::test::to_obj(v));
+  const RunResult r = run_cli({"plan", column, "--stable", "--json", "-", "-q"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["stability"]["base"], nlohmann::json::array({0}));
+  EXPECT_EQ(j["stability"]["gravity"], nlohmann::json::array({0, 0, -1}));
+  EXPECT_EQ(j["stability"]["refused"], 1);
+  ASSERT_EQ(j["sequence"].size(), 2U);
+  EXPECT_EQ(j["sequence"][0]["moving"], nlohmann::json::array({2}));
+  EXPECT_EQ(j["counts"]["trees"], "1");
+  const RunResult w = run_cli({"plan", column, "--stable", "--method", "linear", "-q"});
+  ASSERT_EQ(w.status, 0) << w.err;
+  expect_matches(w.out, "\nStability \\(--stable, gravity along -z\\): held by part0; 1 feasible "
+                        "operation refused because a side would not stand\\.\n");
+  const RunResult down = run_cli({"plan", column, "--stable", "--up", "-z", "--json", "-", "-q"});
+  ASSERT_EQ(down.status, 0) << down.err;
+  const nlohmann::json d = nlohmann::json::parse(down.out);
+  EXPECT_EQ(d["stability"]["base"], nlohmann::json::array({2}));
+  ASSERT_EQ(d["sequence"].size(), 2U);
+  // The first split takes part0 (now on top) from the other two, whichever side moves.
+  const nlohmann::json first = d["sequence"][0];
+  EXPECT_TRUE((first["moving"] == nlohmann::json::array({0}) &&
+               first["still"] == nlohmann::json::array({1, 2})) ||
+              (first["moving"] == nlohmann::json::array({1, 2}) &&
+               first["still"] == nlohmann::json::array({0})))
+      << first;
+  // Held by the top block alone nothing stands: the product is reported, and why no sequence.
+  const RunResult top = run_cli({"plan", column, "--stable", "--base", "part2", "--json", "-"});
+  ASSERT_EQ(top.status, 0) << top.err;
+  const nlohmann::json t = nlohmann::json::parse(top.out);
+  EXPECT_TRUE(t["sequence"].empty());
+  EXPECT_NE(t["reason"].get<std::string>().find(
+                "cannot be taken apart so that both sides stand (--stable): taking part"),
+            std::string::npos)
+      << t["reason"];
+  EXPECT_NE(top.err.find("the assembled product itself does not stand: part0 and part1"),
+            std::string::npos)
+      << top.err;
+  expect_bad_input(run_cli({"plan", column, "--stable", "--base", "part9"}),
+                   {"--base: no part 'part9'", "'part1'"});
+  expect_bad_input(run_cli({"plan", column, "--base", "part0"}), {"--stable"});
 }
 
 // --prefer picks the cost; the JSON's "cost" reports the chosen tree's. The simple assembly's

@@ -16,5 +16,6 @@ grasp_test(grasp_plan_tests
   cosmetic_thread_test.cpp
   tolerances_test.cpp
   linear_test.cpp
+  stability_test.cpp
 )
 target_link_libraries(grasp_plan_tests PRIVATE grasp::plan gmpxx gmp)

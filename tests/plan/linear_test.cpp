@@ -469,6 +469,70 @@ TEST(LinearMethod, Figure65cBoardWithChips) {
   }
 }
 
+// Fig. 6.5(a): every part free in the whole product, one order stable. A column of N blocks
+// b1 … bN (bottom to top), each a unit cell, with gravity along −z (--stable): every block can
+// slide off sideways, but a subassembly stands only when each block rests on b1, the one on the
+// lowest plane, through the blocks below it. The stable linear graph is the chain of columns
+// T_k = {b1 … bk}: only the top block may leave (T_k without a lower block leaves the blocks
+// above it unsupported, or holds no base part). N − 1 subassemblies of two parts or more, one
+// sequence. The stability filter drops operations after MOVABLE has answered (as the thesis
+// counts), so the calls are those of the nodes T_N … T_2, the two parts of T_2 asked once:
+//   every split a candidate (--no-connected, the thesis' case): without expressions every block of
+//   every T_k, Σ_{k=3}^{N} k + 1 = N(N + 1)/2 − 2 — O(N²); with any kind and scope, the N "free"
+//   answers at the root decide every later question whose part keeps its neighbours; the new top
+//   block of each T_k (k = N − 1 … 2) has lost the one above it and is asked again: N + N − 2
+//   = 2N − 2 — O(N) (the thesis' N reuses an answer across a change of neighbours, which our
+//   exact terms do not, docs/planning.md);
+//   connected splits only (the default): b1 and bk are the candidates of T_k (k ≥ 3): 2(N − 2)
+//   + 1 = 2N − 3 calls without expressions; with them, the root's two, then one new top block in
+//   each T_k, b1's answer reused: 2 + (N − 3) + 1 = N.
+TEST(LinearMethod, Figure65aAColumnOfFreeBlocksWithOneStableOrder) {
+  for (int n = 3; n <= (kReduced ? 6 : 10); ++n) {
+    test::VoxelAssembly v;
+    v.dims = {1, 1, n};
+    v.parts = n;
+    for (int z = 0; z < n; ++z) v.owner.push_back(z);
+    const test::TempDir dir("grasp_linear_column");
+    const Loaded l = load_file(dir.file("column.obj", test::to_obj(v)));
+    for (const bool connected : {false, true}) {
+      for (const Mode& m : all_modes()) {
+        PlanRequest rq;
+        rq.method = Method::linear;
+        rq.linear = {m.pe, m.scope};
+        rq.decompose.connected = connected;
+        rq.stability.on = true;
+        const PlanResult r = plan(l.assembly, l.graph, rq);
+        const bool none = m.pe == PeKind::none;
+        const std::int64_t want = connected ? (none ? 2 * n - 3 : n)
+                                            : (none ? n * (n + 1) / 2 - 2 : 2 * n - 2);
+        EXPECT_EQ(r.stats.expand.linear.geometric_calls, want)
+            << n << " blocks, connected " << connected << ", pe " << to_string(m.pe) << " "
+            << to_string(m.scope);
+        EXPECT_EQ(r.graph.tree_count(), 1) << n << " blocks: one stable order";
+        EXPECT_EQ(r.graph.arc_count(), n - 1);
+        ASSERT_EQ(r.sequence.size(), static_cast<std::size_t>(n - 1));
+        for (int k = 0; k + 1 < n; ++k)  // disassembly: the top block first
+          EXPECT_TRUE(r.sequence[static_cast<std::size_t>(k)].moving ==
+                          PartSet::of(n, {n - 1 - k}) ||
+                      (k + 2 == n && r.sequence[static_cast<std::size_t>(k)].moving ==
+                                         PartSet::of(n, {0})))
+              << "step " << k;
+      }
+      // Without the filter every block is free and, with every split a candidate, every order
+      // is feasible: N! / 2 AND-trees (the last two blocks join in one operation).
+      if (!connected) {
+        PlanRequest rq;
+        rq.method = Method::linear;
+        rq.decompose.connected = false;
+        const PlanResult r = plan(l.assembly, l.graph, rq);
+        mpz_class orders = 1;
+        for (int k = 3; k <= n; ++k) orders *= k;
+        EXPECT_EQ(r.graph.tree_count(), orders) << n << " blocks without --stable";
+      }
+    }
+  }
+}
+
 // Fig. 6.5(b): N − 1 plates stacked in a box, one part removable at a time. Box: a 3 × 3 × N cup
 // (the base z = 0 and the ring of eight cells around the centre column above it); plate i
 // (i = 1 … N − 1): the centre cell at height i, touching the walls and the plates i ± 1. Only

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "grasp/plan/and_or_graph.h"
@@ -38,6 +39,8 @@ struct ExpandStats {
   std::uint64_t candidates = 0;  // partitionings examined, over all nodes
   PartitionStats partition;      // the partition method's NDBG counters, over all nodes
   LinearStats linear;            // the linear method's, over all nodes
+  // Feasible partitionings refused because a side does not stand (`--stable`).
+  std::uint64_t unstable = 0;
 };
 
 struct ExpandResult {
@@ -49,6 +52,12 @@ struct ExpandResult {
   // Subassemblies of two or more parts that were decomposed completely and have no feasible
   // partitioning at all, in the order they were met: why a sequence is missing.
   std::vector<PartSet> stuck;
+  // Of those, the ones whose feasible partitionings were all refused by the stability filter,
+  // each with its first refusal: taking `away` off leaves `falling` without support.
+  struct Refusal {
+    PartSet away, falling;
+  };
+  std::unordered_map<PartSet, Refusal, PartSetHash> unstable_only;
 };
 
 // Expands the whole assembly (all of the context's parts) with `decomposer` over `separability`.

@@ -85,6 +85,15 @@ struct LinearOptions {
   PeScope scope = PeScope::global;
 };
 
+// The stability filter (`--stable`, `--base`; grasp/plan/stability.h, docs/planning.md
+// "Stability"): every subassembly of the graph must stand under gravity (−up) in its assembled
+// pose, held up through its contacts by a base part.
+struct StabilityOptions {
+  bool on = false;
+  // The parts the fixture holds; empty: those on the product's lowest plane.
+  std::vector<int> base;
+};
+
 struct SeparableOptions {
   MotionModel motions = MotionModel::hybrid;
   // Seconds the path planner may take per query (a person answering is not timed).
@@ -104,6 +113,7 @@ struct PlanRequest {
   GraphMode graph = GraphMode::full;
   DecomposeOptions decompose;
   LinearOptions linear;  // the linear method's only
+  StabilityOptions stability;
   SeparableOptions separable;
   // Length tolerance of the sweeps; 0: the connection graph's tolerance (docs/tolerances.md).
   double tolerance = 0.0;
@@ -120,7 +130,8 @@ struct PlanRequest {
   // Which AND-tree of the graph becomes the sequence (`--prefer`; docs/planning.md "The
   // sequence"). The graph does not depend on it.
   SequencePreference prefer = SequencePreference::reorientations;
-  // The up axis of the reorientations (`--up`); unset: the assembly's, else +z.
+  // The up axis of the reorientations and of the stability filter's gravity (`--up`); unset:
+  // the assembly's, else +z.
   std::optional<UpAxis> up;
 };
 

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -79,6 +80,12 @@ struct PlanResult {
   SequencePreference prefer = SequencePreference::reorientations;
   SequenceCost cost;
   PlanStats stats;
+  // With the stability filter (PlanRequest::stability.on): the base parts it held, and gravity.
+  struct StabilityUsed {
+    PartSet base;
+    Vec3 gravity = Vec3::Zero();
+  };
+  std::optional<StabilityUsed> stability;
 };
 
 // Fixed pairs (glued, press-fit: Assembly::fixed) are honoured: a split separating one is never
