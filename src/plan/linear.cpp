@@ -20,6 +20,22 @@ LinearStats& LinearStats::operator+=(const LinearStats& o) {
   return *this;
 }
 
+namespace {
+
+// a − b, counter by counter.
+LinearStats difference(const LinearStats& a, const LinearStats& b) {
+  LinearStats d;
+  d.movable_calls = a.movable_calls - b.movable_calls;
+  d.geometric_calls = a.geometric_calls - b.geometric_calls;
+  d.pe_evaluations = a.pe_evaluations - b.pe_evaluations;
+  d.pe_hits = a.pe_hits - b.pe_hits;
+  d.pe_created = a.pe_created - b.pe_created;
+  d.root_sweeps = a.root_sweeps - b.root_sweeps;
+  return d;
+}
+
+}  // namespace
+
 bool connected_within(const std::vector<PartSet>& neighbours, const PartSet& s) {
   const int start = s.first();
   if (start < 0) return false;
@@ -76,15 +92,16 @@ PartSet LinearDecomposer::blockers_in_root(int part, const Motion& m, bool part_
   p.insert(part);
   const PartSet rest = p.complement();
   ++stats_.root_sweeps;
-  const SweepResult r = part_moves ? ctx.sweeper().valid_motion(p, rest, m)
-                                   : ctx.sweeper().valid_motion(rest, p, m);
+  const SweepResult r =
+      part_moves ? ctx.sweeper().valid_motion(p, rest, m) : ctx.sweeper().valid_motion(rest, p, m);
   PartSet out(n);
   add_blockers(r.blocking, part, out);
   return out;
 }
 
-std::shared_ptr<const PrecedenceExpression> LinearDecomposer::expression_from(
-    int part, const PartSet& node, const Separation& s) {
+std::shared_ptr<const PrecedenceExpression> LinearDecomposer::expression_from(int part,
+                                                                              const PartSet& node,
+                                                                              const Separation& s) {
   PlanningContext& ctx = context();
   const LinearOptions& lo = ctx.request().linear;
   const int n = ctx.part_count();
@@ -119,8 +136,10 @@ std::shared_ptr<const PrecedenceExpression> LinearDecomposer::expression_from(
   elsewhere -= node;
   const PartSet& beats = beats_[part];  // the parts that would stay put instead of p
   const auto same_mover = [&](PrecedenceExpression::Sufficient& t) {
-    if (part_moves) t.one_of = beats;
-    else t.absent |= beats;
+    if (part_moves)
+      t.one_of = beats;
+    else
+      t.absent |= beats;
   };
 
   if (s.separable) {
@@ -214,8 +233,7 @@ std::shared_ptr<const PrecedenceExpression> LinearDecomposer::expression_from(
       if (global && sweepable(t.motion)) blockers = blockers_in_root(part, t.motion, part_moves);
       e->add_blocking_clause(blockers);
       if (!sweepable(t.motion)) continue;
-      PrecedenceExpression::Sufficient term{PartSet(n), t.motion, part_moves, touching,
-                                            PartSet(n)};
+      PrecedenceExpression::Sufficient term{PartSet(n), t.motion, part_moves, touching, PartSet(n)};
       term.absent = std::move(blockers);
       if (global) term.absent |= elsewhere;
       same_mover(term);
@@ -223,8 +241,10 @@ std::shared_ptr<const PrecedenceExpression> LinearDecomposer::expression_from(
     }
   }
   // The same moving side; globally also no other neighbour.
-  if (part_moves) e->add_blocking_clause(beats);
-  else e->add_blocking_absence(beats);
+  if (part_moves)
+    e->add_blocking_clause(beats);
+  else
+    e->add_blocking_absence(beats);
   if (global) e->add_blocking_absence(elsewhere);
   if (!e->has_blocking()) e->set_blocking();
   return e;
@@ -303,8 +323,9 @@ DecomposeOutcome LinearDecomposer::decompose(const PartSet& node, SeparabilityTe
   DecomposeOutcome r;
   if (node.size() < 2) return r;
   const LinearStats before = stats_;
-  const bool use_expressions = ctx.request().linear.pe != PeKind::none &&
-                               separability.geometric() && ctx.has_geometry();
+  LinearStats nested;  // counted by the nodes decomposed from within the sink
+  const bool use_expressions =
+      ctx.request().linear.pe != PeKind::none && separability.geometric() && ctx.has_geometry();
   const bool local = use_expressions && ctx.request().linear.scope == PeScope::local;
   Table* table = nullptr;
   if (local) {
@@ -336,18 +357,17 @@ DecomposeOutcome LinearDecomposer::decompose(const PartSet& node, SeparabilityTe
     Answer a = movable(part, node, separability, table, use_expressions);
     if (!a.movable) continue;
     if (local && rest.size() >= 2) parent_.try_emplace(rest, node);
-    if (!sink.feasible(std::move(a.split))) {
+    // The sink may decompose other nodes before it returns (EXPAND's depth-first search for one
+    // tree): their counts are theirs, not this node's.
+    const LinearStats entering = stats_;
+    const bool go_on = sink.feasible(std::move(a.split));
+    nested += difference(stats_, entering);
+    if (!go_on) {
       r.stopped = true;
       break;
     }
   }
-  LinearStats& d = r.stats.linear;
-  d.movable_calls = stats_.movable_calls - before.movable_calls;
-  d.geometric_calls = stats_.geometric_calls - before.geometric_calls;
-  d.pe_evaluations = stats_.pe_evaluations - before.pe_evaluations;
-  d.pe_hits = stats_.pe_hits - before.pe_hits;
-  d.pe_created = stats_.pe_created - before.pe_created;
-  d.root_sweeps = stats_.root_sweeps - before.root_sweeps;
+  r.stats.linear = difference(difference(stats_, before), nested);
   return r;
 }
 

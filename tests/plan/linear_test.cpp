@@ -469,6 +469,32 @@ TEST(LinearMethod, Figure65cBoardWithChips) {
   }
 }
 
+// Regression: with --graph one the search is depth first, so a node's DECOMPOSE is still running
+// while its children are decomposed; the linear counters of the children were counted again in
+// the parent's (the crate: 19 MOVABLE calls reported for 9 SEPARABLE calls). Each geometric call
+// is one SEPARABLE call, and every MOVABLE call is decided by an expression or by the geometry.
+TEST(LinearMethod, CountersAreNotDoubledByTheDepthFirstSearch) {
+  for (const char* file : {"crate.grasp.json", "doorbell-17.grasp.json", "clevis.grasp.json"}) {
+    const Loaded l = load_file(std::string(GRASP_DATA_DIR "/assemblies/") + file);
+    for (const GraphMode g : {GraphMode::one, GraphMode::full}) {
+      for (const Mode& m : all_modes()) {
+        PlanRequest rq;
+        rq.method = Method::linear;
+        rq.linear = {m.pe, m.scope};
+        rq.graph = g;
+        const PlanResult r = plan(l.assembly, l.graph, rq);
+        const LinearStats& s = r.stats.expand.linear;
+        const std::string what = std::string(file) + ", graph " + std::string(to_string(g)) +
+                                 ", pe " + std::string(to_string(m.pe)) + " " +
+                                 std::string(to_string(m.scope));
+        EXPECT_EQ(s.geometric_calls, r.stats.separable.calls) << what;
+        EXPECT_EQ(s.geometric_calls + s.pe_hits, s.movable_calls) << what;
+        EXPECT_EQ(static_cast<std::uint64_t>(s.movable_calls), r.stats.expand.candidates) << what;
+      }
+    }
+  }
+}
+
 // Fig. 6.5(a): every part free in the whole product, one order stable. A column of N blocks
 // b1 … bN (bottom to top), each a unit cell, with gravity along −z (--stable): every block can
 // slide off sideways, but a subassembly stands only when each block rests on b1, the one on the
