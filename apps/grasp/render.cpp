@@ -107,6 +107,11 @@ void add_render_command(CLI::App& app, RenderArgs& args) {
                   "The world axis that points up: the views' frame and, with --step, the "
                   "planner's turns (default: the file's, +y for glTF/GLB, else +z)")
       ->type_name("AXIS");
+  cmd->add_flag("--stable", args.plan.stable,
+                "With --step: only subassemblies that stand under gravity, as grasp plan --stable");
+  cmd->add_option("--base", args.plan.base, "With --step --stable: the parts a fixture holds")
+      ->type_name("P,Q")
+      ->delimiter(',');
   add_contact_options(*cmd, args.plan.contact);
   cmd->add_flag("--allow-interference", args.plan.allow_interference,
                 "With --step: plan even when parts interpenetrate");

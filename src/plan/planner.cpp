@@ -233,7 +233,10 @@ PlanResult plan(PlanningContext& context, Decomposer& decomposer, SeparabilityTe
       r.reason = names_of(context.assembly(), *smallest) +
                  " cannot be taken apart so that both sides stand (--stable): taking " +
                  names_of(context.assembly(), refused->second.away) + " away leaves " +
-                 names_of(context.assembly(), refused->second.falling) + " without support";
+                 names_of(context.assembly(), refused->second.falling) + " without support" +
+                 (r.stability ? " (base: " + names_of(context.assembly(), r.stability->base) +
+                                    "; --base names the parts a fixture holds)"
+                              : std::string());
     } else if (smallest != nullptr && context.has_geometry()) {
       const std::string why =
           explain_stuck(context, dynamic_cast<GeometricSeparability*>(&separability), *smallest);

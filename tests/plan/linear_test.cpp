@@ -27,6 +27,7 @@
 #include "grasp/plan/planner.h"
 #include "grasp/plan/precedence_file.h"
 #include "grasp/plan/separable.h"
+#include "plan/plan_test_util.h"
 #include "support/files.h"
 #include "support/reduced.h"
 #include "support/voxels.h"
@@ -34,6 +35,8 @@
 namespace grasp {
 namespace {
 
+using plan_test::ArcKey;
+using plan_test::arc_keys;
 using test::kReduced;
 
 TEST(Truth, Table61AsPrinted) {
@@ -162,19 +165,6 @@ Loaded load_file(const std::string& path) {
   return l;
 }
 
-// (node, the lower of its two sides): the arcs of a graph, whatever their motions.
-using ArcKey = std::pair<PartSet, PartSet>;
-std::set<ArcKey> arcs_of(const AndOrGraph& g) {
-  std::set<ArcKey> out;
-  for (int i = 0; i < g.arc_count(); ++i) {
-    const AndArc& a = g.arc(i);
-    const PartSet& m = g.node(a.moving);
-    const PartSet& s = g.node(a.still);
-    out.insert({g.node(a.parent), m < s ? m : s});
-  }
-  return out;
-}
-
 bool connected_set(const ConnectionGraph& g, const PartSet& s) {
   std::vector<PartSet> nb(static_cast<std::size_t>(g.part_count), PartSet(g.part_count));
   for (const Link& l : g.links) {
@@ -271,7 +261,7 @@ std::set<ArcKey> expect_all_modes_equal(const Loaded& l, MotionModel motions,
   std::int64_t calls_none = -1;
   for (const Mode& m : all_modes()) {
     const PlanResult r = plan_linear(l, m, motions);
-    const std::set<ArcKey> got = arcs_of(r.graph);
+    const std::set<ArcKey> got = arc_keys(r.graph);
     EXPECT_TRUE(got == want) << what << ", " << to_string(motions) << ", pe " << to_string(m.pe)
                              << " " << to_string(m.scope) << ": " << got.size()
                              << " arcs, brute force " << want.size() << difference(got, want);
@@ -303,7 +293,7 @@ TEST_P(LinearExamples, EveryModeBuildsTheBruteForceGraph) {
   const PlanResult gt = plan(l.assembly, l.graph, rq);
   std::set<ArcKey> one_part;
   std::set<PartSet> reached{PartSet::all(l.graph.part_count)};
-  const std::set<ArcKey> all = arcs_of(gt.graph);
+  const std::set<ArcKey> all = arc_keys(gt.graph);
   bool grew = true;  // (the set's order does not put parents first: repeat until nothing is new)
   while (grew) {
     grew = false;
@@ -381,7 +371,7 @@ TEST_P(LinearExamples, TheGlobalExpressionsAloneRegenerateTheGraph) {
     const PrecedenceFile f = parse_precedence_json(json, "round trip");
     std::int64_t evaluations = 0;
     const AndOrGraph g = regenerate_linear_graph(f, &evaluations);
-    EXPECT_TRUE(arcs_of(g) == arcs_of(r.graph)) << GetParam() << difference(arcs_of(g), arcs_of(r.graph));
+    EXPECT_TRUE(arc_keys(g) == arc_keys(r.graph)) << GetParam() << difference(arc_keys(g), arc_keys(r.graph));
     EXPECT_EQ(g.tree_count_string(), r.graph.tree_count_string());
     EXPECT_EQ(g.node_count(), r.graph.node_count());
     // Written again, the same bytes (compared quietly: the texts are long).
@@ -685,7 +675,7 @@ TEST(LinearMethod, ConstrainingAnswersBecomeExpressions) {
         }
         // The same graph whatever the answers' form and the expressions.
         std::string key;
-        for (const ArcKey& a : arcs_of(r.graph)) key += text_of(a.first) + text_of(a.second);
+        for (const ArcKey& a : arc_keys(r.graph)) key += text_of(a.first) + text_of(a.second);
         if (graph.empty()) graph = key;
         EXPECT_TRUE(key == graph) << what;
       }

@@ -11,9 +11,24 @@
 
 #include "grasp/contact/connection_graph.h"
 #include "grasp/model/part_set.h"
+#include "grasp/plan/and_or_graph.h"
 #include "grasp/plan/separability.h"
 
 namespace grasp::plan_test {
+
+// An arc as (its node, the lower of its two sides), whatever its motion and which side moves:
+// what two graphs are compared by.
+using ArcKey = std::pair<PartSet, PartSet>;
+inline std::set<ArcKey> arc_keys(const AndOrGraph& g) {
+  std::set<ArcKey> out;
+  for (int i = 0; i < g.arc_count(); ++i) {
+    const AndArc& a = g.arc(i);
+    const PartSet& m = g.node(a.moving);
+    const PartSet& s = g.node(a.still);
+    out.insert({g.node(a.parent), m < s ? m : s});
+  }
+  return out;
+}
 
 // A connection graph with only the topology (links without contacts): enough for the planner.
 inline ConnectionGraph graph_of(int n, const std::vector<std::pair<int, int>>& edges) {

@@ -23,6 +23,7 @@
 #include "grasp/io/load.h"
 #include "grasp/model/error.h"
 #include "grasp/plan/planner.h"
+#include "plan/plan_test_util.h"
 #include "support/files.h"
 #include "support/reduced.h"
 #include "support/voxels.h"
@@ -30,6 +31,8 @@
 namespace grasp {
 namespace {
 
+using plan_test::ArcKey;
+using plan_test::arc_keys;
 using test::kReduced;
 
 struct Loaded {
@@ -130,8 +133,6 @@ TEST(Stability, EqualsTheVoxelOracleOnEverySubset) {
   EXPECT_GT(falling, 500);
 }
 
-// (node, lower side) of every arc.
-using ArcKey = std::pair<PartSet, PartSet>;
 
 // The arcs of `g` reached from the root through arcs whose sides both stand by the oracle;
 // `refused`: the arcs of the nodes reached that have a side falling.
@@ -156,17 +157,6 @@ std::set<ArcKey> standing_arcs(const AndOrGraph& g, const test::VoxelAssembly& v
       for (const int child : {arc.moving, arc.still})
         if (seen.insert(child).second) queue.push_back(child);
     }
-  }
-  return out;
-}
-
-std::set<ArcKey> arcs_of(const AndOrGraph& g) {
-  std::set<ArcKey> out;
-  for (int i = 0; i < g.arc_count(); ++i) {
-    const AndArc& a = g.arc(i);
-    const PartSet& m = g.node(a.moving);
-    const PartSet& s = g.node(a.still);
-    out.insert({g.node(a.parent), m < s ? m : s});
   }
   return out;
 }
@@ -198,7 +188,7 @@ TEST(Stability, EveryMethodKeepsExactlyTheArcsWhoseSidesStand) {
       const PlanResult stable = plan(l.assembly, l.graph, rq);
       std::uint64_t refused = 0;
       const std::set<ArcKey> want = standing_arcs(free.graph, v, refused);
-      const std::set<ArcKey> got = arcs_of(stable.graph);
+      const std::set<ArcKey> got = arc_keys(stable.graph);
       EXPECT_TRUE(got == want) << "case " << c << ", " << to_string(run.method) << " "
                                << to_string(run.pe) << " " << to_string(run.scope) << ": "
                                << got.size() << " arcs, oracle " << want.size();
