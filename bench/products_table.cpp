@@ -26,6 +26,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -38,7 +39,10 @@
 #include "grasp/model/assembly.h"
 #include "grasp/model/part_set.h"
 #include "grasp/plan/interrupt.h"
+#include "grasp/plan/path_planner.h"
 #include "grasp/plan/planner.h"
+#include "grasp/plan/planning_context.h"
+#include "grasp/sweep/valid_motion.h"
 
 #ifndef GRASP_BUILD_TYPE
 #define GRASP_BUILD_TYPE ""
@@ -57,6 +61,8 @@ struct Options {
   double limit = 60.0;
   std::vector<std::string> only;     // file-name substrings; empty: every example
   std::vector<std::string> methods;  // empty: every decomposer
+  bool linear = false;               // Tables 6.4-6.5 instead: the linear method's seven modes
+  bool questions = false;            // Tables 6.6-6.7 instead: path-planner questions
 };
 
 // Command line (CLI11, as the grasp program): bad options exit 2 with CLI11's message.
@@ -89,6 +95,14 @@ Options parse(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::IsMember(known))
       ->type_name("NAME");
+  app.add_flag("--linear", o.linear,
+               "print the linear method's table instead (thesis Tables 6.4-6.5): geometric calls "
+               "and time for one sequence and for the full linear graph, without precedence "
+               "expressions and with local and global simple, contact and descriptive ones");
+  app.add_flag("--questions", o.questions,
+               "print the path-planner questions table instead (thesis Tables 6.6-6.7): the "
+               "linear method with hybrid motions, a scripted answerer deciding what its sweeps "
+               "cannot by 26 translations, answering yes/no or naming one blocker per direction");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -236,12 +250,12 @@ struct PlanOutcome {
   int nodes = 0, arcs = 0;
   std::string trees;
   std::int64_t geometric_calls = 0;
+  grasp::LinearStats linear;  // the linear method's counters
 };
 
 PlanOutcome plan_once(const grasp::Assembly& a, const grasp::ConnectionGraph& g,
-                      const std::string& method, grasp::GraphMode mode, double limit,
-                      Heartbeat& heartbeat) {
-  grasp::PlanRequest o = request_for(method, mode, limit);
+                      grasp::PlanRequest o, Heartbeat& heartbeat) {
+  const grasp::GraphMode mode = o.graph;
   o.progress = [&heartbeat](const grasp::PlanProgress& p) {
     heartbeat.beat(std::to_string(p.nodes) + " nodes, " + std::to_string(p.arcs) + " arcs, " +
                    std::to_string(p.candidates) + " candidates");
@@ -258,6 +272,7 @@ PlanOutcome plan_once(const grasp::Assembly& a, const grasp::ConnectionGraph& g,
   out.arcs = r.graph.arc_count();
   if (mode == grasp::GraphMode::full && !out.interrupted) out.trees = r.graph.tree_count_string();
   out.geometric_calls = r.stats.geometric_calls();
+  out.linear = r.stats.expand.linear;
   return out;
 }
 
@@ -366,7 +381,7 @@ Row measure(const Example& ex, const std::string& method, double limit, int inde
   try {
     Heartbeat hb(label + " tree");
     const PlanOutcome tree = measured<PlanOutcome>(
-        [&] { return plan_once(a, g, method, grasp::GraphMode::one, limit, hb); });
+        [&] { return plan_once(a, g, request_for(method, grasp::GraphMode::one, limit), hb); });
     const std::size_t expected = expected_operations(a);
     if (tree.interrupted) {
       row.tree = limit_text(limit);
@@ -391,7 +406,7 @@ Row measure(const Example& ex, const std::string& method, double limit, int inde
   try {
     Heartbeat hb(label + " graph");
     const PlanOutcome full = measured<PlanOutcome>(
-        [&] { return plan_once(a, g, method, grasp::GraphMode::full, limit, hb); });
+        [&] { return plan_once(a, g, request_for(method, grasp::GraphMode::full, limit), hb); });
     if (full.interrupted) {
       // The rate the graph grew at until the limit: how far beyond reach the full graph is.
       const double rate = full.seconds > 0 ? static_cast<double>(full.arcs) / full.seconds : 0.0;
@@ -414,6 +429,205 @@ Row measure(const Example& ex, const std::string& method, double limit, int inde
   std::cerr << label << " graph: " << row.graph << ", " << row.nodes << " nodes, " << row.arcs
             << " arcs, " << row.trees << " trees" << std::endl;
   return row;
+}
+
+// ---- the linear table (Tables 6.4-6.5) ----
+
+struct PeMode {
+  grasp::PeKind pe;
+  grasp::PeScope scope;
+};
+std::vector<PeMode> pe_modes() {
+  std::vector<PeMode> out{{grasp::PeKind::none, grasp::PeScope::global}};
+  for (grasp::PeScope sc : {grasp::PeScope::local, grasp::PeScope::global})
+    for (grasp::PeKind k :
+         {grasp::PeKind::simple, grasp::PeKind::contact, grasp::PeKind::descriptive})
+      out.push_back({k, sc});
+  return out;
+}
+
+std::string pe_mode_text(const PeMode& m) {
+  if (m.pe == grasp::PeKind::none) return "none";
+  return std::string(grasp::to_string(m.scope)) + " " + std::string(grasp::to_string(m.pe));
+}
+
+// One row per mode: the first sequence and the full linear graph, each from scratch.
+void measure_linear(const Example& ex, double limit, int index, int total) {
+  const grasp::Assembly& a = *ex.assembly;
+  const grasp::ConnectionGraph& g = *ex.graph;
+  const std::string name = short_name(ex.file);
+  for (const PeMode& m : pe_modes()) {
+    const std::string label = "[" + std::to_string(index) + "/" + std::to_string(total) + "] " +
+                              name + " " + pe_mode_text(m);
+    std::vector<std::string> cells{name, std::to_string(a.parts.size()), pe_mode_text(m)};
+    for (const grasp::GraphMode mode : {grasp::GraphMode::one, grasp::GraphMode::full}) {
+      try {
+        grasp::PlanRequest rq = request_for("linear", mode, limit);
+        rq.linear = {m.pe, m.scope};
+        Heartbeat hb(label + (mode == grasp::GraphMode::one ? " one" : " graph"));
+        const PlanOutcome o = measured<PlanOutcome>([&] { return plan_once(a, g, rq, hb); });
+        const std::string calls = count_text(o.linear.geometric_calls);
+        if (o.interrupted) {
+          cells.push_back("≥ " + calls);
+          cells.push_back(limit_text(limit));
+        } else {
+          cells.push_back(calls);
+          cells.push_back(o.status == grasp::ExpandStatus::no_sequence ? "no sequence"
+                                                                       : seconds_text(o.seconds));
+        }
+        if (mode == grasp::GraphMode::full) {
+          const std::string at_least = o.interrupted ? "≥ " : "";
+          cells.push_back(at_least + count_text(o.nodes));
+          cells.push_back(at_least + count_text(o.arcs));
+          cells.push_back(o.interrupted ? "—" : big_count_text(o.trees));
+          cells.push_back(count_text(o.linear.pe_created));
+          cells.push_back(count_text(o.linear.root_sweeps));
+        }
+      } catch (const std::exception& e) {
+        cells.push_back(error_text(e));
+        cells.push_back("");
+      }
+    }
+    std::cerr << label << ": one " << cells[3] << " calls, graph " << cells[5] << " calls"
+              << std::endl;
+    std::cout << "|";
+    for (const std::string& c : cells) std::cout << " " << cell(c) << " |";
+    std::cout << "\n" << std::flush;
+  }
+}
+
+// ---- the questions table (Tables 6.6-6.7) ----
+
+// A scripted path planner that knows the answers of a model of its own: the query's first side
+// leaves the second when one of the 26 translations along the lattice directions (coordinates
+// in −1…1) sweeps it free. That model is monotone — a translation blocked by some parts stays
+// blocked while they are present — so its constraining sets are exact: naming one blocker per
+// direction, "not movable while these are present" holds in every subassembly holding them,
+// and a planner that remembers the answer must build the graph the yes/no answers give (the
+// table checks it). Yes/no: movable along the first free direction, or not movable.
+class TranslationAnswerer final : public grasp::PathPlanner {
+ public:
+  TranslationAnswerer(const grasp::Assembly& a, const grasp::ConnectionGraph& g, bool name_parts)
+      : context_(a, g), name_(name_parts) {
+    for (int x = -1; x <= 1; ++x)
+      for (int y = -1; y <= 1; ++y)
+        for (int z = -1; z <= 1; ++z)
+          if (x != 0 || y != 0 || z != 0) directions_.push_back(grasp::Vec3(x, y, z).normalized());
+  }
+  [[nodiscard]] std::string_view name() const override { return "26 translations"; }
+  grasp::PathResult query(const grasp::PathQuery& q) override {
+    grasp::PathResult r;
+    grasp::PartSet blockers(q.second.universe());
+    for (const grasp::Vec3& d : directions_) {
+      const grasp::Motion m = grasp::Motion::translation(d);
+      const grasp::SweepResult s = context_.sweeper().valid_motion(q.first, q.second, m);
+      if (s.free()) {
+        r.answer = grasp::PathAnswer::movable;
+        r.motion = m;
+        r.moving = grasp::MovingSide::first;
+        return r;
+      }
+      blockers.insert(s.blocking.front().still);  // one blocker of this direction suffices
+    }
+    if (!name_) {
+      r.answer = grasp::PathAnswer::not_movable;
+      return r;
+    }
+    r.answer = grasp::PathAnswer::constrained;
+    r.constrained_first = q.first;
+    r.constrained_second = blockers;
+    return r;
+  }
+
+ private:
+  grasp::PlanningContext context_;
+  std::vector<grasp::Vec3> directions_;
+  bool name_;
+};
+
+struct QuestionOutcome {
+  double seconds = 0.0;
+  bool interrupted = false;
+  bool found = false;  // a complete sequence (one) / graph
+  std::int64_t questions = 0, calls = 0;
+  int nodes = 0, arcs = 0;
+  std::set<std::pair<grasp::PartSet, grasp::PartSet>> graph;  // (node, lower side)
+};
+
+QuestionOutcome ask_once(const grasp::Assembly& a, const grasp::ConnectionGraph& g, const PeMode& m,
+                         bool name_parts, grasp::GraphMode mode, double limit) {
+  TranslationAnswerer answerer(a, g, name_parts);
+  grasp::PlanRequest rq = request_for("linear", mode, limit);
+  rq.linear = {m.pe, m.scope};
+  rq.path_planner = &answerer;
+  const auto t0 = Clock::now();
+  const grasp::PlanResult r = grasp::plan(a, g, rq);
+  QuestionOutcome o;
+  o.seconds = since(t0);
+  o.interrupted = r.status == grasp::ExpandStatus::interrupted;
+  o.found = !r.sequence.empty();
+  o.questions = r.stats.separable.path_queries;
+  o.calls = r.stats.expand.linear.geometric_calls;
+  o.nodes = r.graph.node_count();
+  o.arcs = r.graph.arc_count();
+  for (int i = 0; i < r.graph.arc_count(); ++i) {
+    const grasp::AndArc& arc = r.graph.arc(i);
+    const grasp::PartSet& x = r.graph.node(arc.moving);
+    const grasp::PartSet& y = r.graph.node(arc.still);
+    o.graph.insert({r.graph.node(arc.parent), x < y ? x : y});
+  }
+  return o;
+}
+
+// One row per (expressions, answers): questions and geometric calls for the first sequence and
+// for the full linear graph, and whether the graph is the yes/no one's.
+void measure_questions(const Example& ex, double limit, int index, int total) {
+  const grasp::Assembly& a = *ex.assembly;
+  const grasp::ConnectionGraph& g = *ex.graph;
+  const std::string name = short_name(ex.file);
+  const std::vector<PeMode> modes{{grasp::PeKind::none, grasp::PeScope::global},
+                                  {grasp::PeKind::descriptive, grasp::PeScope::local},
+                                  {grasp::PeKind::descriptive, grasp::PeScope::global}};
+  std::optional<QuestionOutcome> reference;  // none, yes/no: the graph every row must equal
+  for (const PeMode& m : modes) {
+    for (const bool name_parts : {false, true}) {
+      const std::string answers = name_parts ? "constrain" : "yes/no";
+      const std::string label = "[" + std::to_string(index) + "/" + std::to_string(total) + "] " +
+                                name + " " + pe_mode_text(m) + " " + answers;
+      std::vector<std::string> cells{name, std::to_string(a.parts.size()), pe_mode_text(m),
+                                     answers};
+      try {
+        const QuestionOutcome one = ask_once(a, g, m, name_parts, grasp::GraphMode::one, limit);
+        const QuestionOutcome full = ask_once(a, g, m, name_parts, grasp::GraphMode::full, limit);
+        if (!one.interrupted && one.questions == 0 && !reference) {
+          std::cerr << label << ": the sweeps decide everything; no row" << std::endl;
+          return;
+        }
+        const std::string more = one.interrupted ? "≥ " : "";
+        cells.push_back(more + count_text(one.questions));
+        cells.push_back(more + count_text(one.calls));
+        cells.push_back(one.interrupted ? limit_text(limit)
+                        : one.found     ? seconds_text(one.seconds)
+                                        : "no sequence");
+        const std::string at_least = full.interrupted ? "≥ " : "";
+        cells.push_back(at_least + count_text(full.questions));
+        cells.push_back(at_least + count_text(full.calls));
+        cells.push_back(full.interrupted ? limit_text(limit) : seconds_text(full.seconds));
+        cells.push_back(at_least + count_text(full.nodes));
+        cells.push_back(at_least + count_text(full.arcs));
+        if (!reference && !full.interrupted) reference = full;
+        cells.push_back(full.interrupted || !reference   ? "—"
+                        : full.graph == reference->graph ? "yes"
+                                                         : "no");
+      } catch (const std::exception& e) {
+        cells.push_back(error_text(e));
+      }
+      std::cerr << label << " done" << std::endl;
+      std::cout << "|";
+      for (const std::string& c : cells) std::cout << " " << cell(c) << " |";
+      std::cout << "\n" << std::flush;
+    }
+  }
 }
 
 }  // namespace
@@ -468,6 +682,58 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < twins.size(); ++i)
     skipped += (i > 0 ? (i + 1 == twins.size() ? " and " : ", ") : "") + twins[i];
 
+  if (options.questions) {
+    std::cout << "Path-planner questions (thesis Tables 6.6-6.7) on the example products of "
+                 "data/assemblies/ where sweeps alone cannot decide: the linear method with "
+                 "hybrid motions, connected subassemblies; a part locally free whose every "
+                 "motion tried collides is a question, answered by a scripted planner that "
+                 "decides it by sweeping the 26 lattice translations (a monotone model, so its "
+                 "constraining sets are exact), either yes/no or naming one blocker per "
+                 "direction. "
+              << build << "; limit " << options.limit
+              << " s per run. questions: path-planner queries; GC: geometric calls; same "
+                 "graph: the full graph equals the one with no expressions and yes/no answers "
+                 "(arcs, whatever their motions).\n\n"
+              << "| example | n | PEs | answers | one: questions | one: GC | one s | graph: "
+                 "questions | graph: GC | graph s | nodes | AND-arcs | same graph |\n"
+              << "| --- | ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | "
+                 "---: | --- |\n"
+              << std::flush;
+    int index = 0;
+    const int total = static_cast<int>(examples.size());
+    for (const Example& ex : examples) {
+      ++index;
+      if (ex.error.empty()) measure_questions(ex, options.limit, index, total);
+    }
+    return 0;
+  }
+  if (options.linear) {
+    std::cout << "The linear method (thesis ch. 6) on the example products of data/assemblies/, "
+                 "smallest first. Hybrid motions, connected subassemblies; "
+              << build << ", " << std::thread::hardware_concurrency() << " hardware threads; limit "
+              << options.limit << " s per run; every run from scratch, one under " << kRepeatBelow
+              << " s timed as the median of " << kRepeats
+              << " runs. GC: geometric calls (MOVABLE questions answered by SEPARABLE, not by a "
+                 "precedence expression), as in Tables 6.4-6.5; one: the first sequence (--graph "
+                 "one); graph: the full linear AND/OR graph; PEs: expressions made; root sweeps: "
+                 "the global expressions' extra sweeps against the whole product.\n\n"
+              << "| example | n | PEs | one GC | one s | graph GC | graph s | nodes | AND-arcs | "
+                 "AND-trees | PEs made | root sweeps |\n"
+              << "| --- | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | "
+                 "---: |\n"
+              << std::flush;
+    int index = 0;
+    const int total = static_cast<int>(examples.size());
+    for (const Example& ex : examples) {
+      ++index;
+      if (!ex.error.empty()) {
+        std::cout << "| " << short_name(ex.file) << " | | | " << cell(ex.error) << " |\n";
+        continue;
+      }
+      measure_linear(ex, options.limit, index, total);
+    }
+    return 0;
+  }
   std::cout << "Example products of data/assemblies/, smallest first"
             << (skipped.empty()
                     ? ""
