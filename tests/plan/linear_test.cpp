@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <deque>
 #include <map>
 #include <random>
@@ -679,6 +680,43 @@ TEST(LinearMethod, ConstrainingAnswersBecomeExpressions) {
         if (graph.empty()) graph = key;
         EXPECT_TRUE(key == graph) << what;
       }
+    }
+  }
+}
+
+// The two examples whose full linear graphs are too large for a test (the friction tester's
+// passes 1.3 million nodes in a minute; the 42-part engine's 573 236 nodes take 10-25 s and 2 GB
+// per mode): EXPAND's depth-first order is deterministic, so modes that decide every question
+// alike build the same first nodes. Each run is stopped after the same number of subassemblies
+// expanded (the progress report sets the cancel token), and the partial graphs must be equal,
+// arc for arc, to that of no expressions (every question asked of SEPARABLE). 20 000
+// subassemblies each: about 7 s in all.
+TEST(LinearMethod, TheLargestExamplesAgreeOnTheirFirstNodesInEveryMode) {
+  if (kReduced) GTEST_SKIP() << "Release only: two large products";
+  for (const char* file : {"friction-tester.grasp.json", "model-engine-42.grasp.json"}) {
+    const Loaded l = load_file(std::string(GRASP_DATA_DIR "/assemblies/") + file);
+    std::set<ArcKey> none;
+    for (const Mode& m : all_modes()) {
+      std::atomic<bool> cancel{false};
+      PlanRequest rq;
+      rq.method = Method::linear;
+      rq.linear = {m.pe, m.scope};
+      rq.interrupt.cancel = &cancel;
+      rq.progress = [&cancel](const PlanProgress& p) {
+        if (p.nodes_expanded >= 20000) cancel.store(true);
+      };
+      const PlanResult r = plan(l.assembly, l.graph, rq);
+      EXPECT_EQ(r.status, ExpandStatus::interrupted) << file;
+      EXPECT_EQ(r.stats.expand.nodes_expanded, 20000) << file << ", pe " << to_string(m.pe) << " "
+                                                     << to_string(m.scope);
+      const std::set<ArcKey> got = arc_keys(r.graph);
+      if (m.pe == PeKind::none) {
+        none = got;
+        EXPECT_GT(none.size(), 10000U) << file;
+      }
+      EXPECT_TRUE(got == none) << file << ", pe " << to_string(m.pe) << " " << to_string(m.scope)
+                               << ": " << got.size() << " arcs, none " << none.size()
+                               << difference(got, none);
     }
   }
 }
