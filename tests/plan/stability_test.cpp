@@ -25,6 +25,7 @@
 #include "grasp/plan/planner.h"
 #include "plan/plan_test_util.h"
 #include "support/files.h"
+#include "support/solids.h"
 #include "support/reduced.h"
 #include "support/voxels.h"
 
@@ -202,6 +203,93 @@ TEST(Stability, EveryMethodKeepsExactlyTheArcsWhoseSidesStand) {
   }
   EXPECT_GT(kept, static_cast<std::size_t>(cases) * 5);
   EXPECT_GT(dropped, static_cast<std::size_t>(cases) * 5);
+}
+
+// Real CAD has play: the clevis' pin has 0.2 mm of radial play in the lugs' bores and the eye
+// hangs on it with as much, touching the lugs only on their vertical inner faces. Regression: by
+// contacts alone the assembled clevis did not stand ("pin, collar 1, collar 2 and eye rest on no
+// base part"); resting with play within the clearance distance holds them up. The eye still
+// needs holding while the pin goes in (taking the pin out leaves it hanging): with the eye named
+// as a base part beside the plate the clevis has stable sequences, and the eye is added before
+// the pin.
+TEST(Stability, PartsRestOnOthersWithPlay) {
+  const Assembly a =
+      load_assembly(std::string(GRASP_DATA_DIR) + "/assemblies/clevis.grasp.json").assembly;
+  const AssemblyAnalysis an = analyse_assembly(a, {});
+  PlanRequest rq;
+  rq.stability.on = true;
+  {
+    const PlanningContext ctx(a, an.graph, rq);
+    const Stability s(ctx);
+    EXPECT_TRUE(s.stands(PartSet::all(a.parts.size() > 0 ? static_cast<int>(a.parts.size()) : 0)));
+    const int n = static_cast<int>(a.parts.size());
+    const int pin = a.find_part("pin"), eye = a.find_part("eye"), frame = a.find_part("frame"),
+              plate = a.find_part("plate");
+    // Without the pin the eye falls; without the frame the pin does (and the eye with it).
+    PartSet no_pin = PartSet::all(n);
+    no_pin.erase(pin);
+    EXPECT_TRUE(s.falling(no_pin).contains(eye));
+    EXPECT_TRUE(s.falling(PartSet::of(n, {plate, pin, eye})) == PartSet::of(n, {pin, eye}));
+    EXPECT_TRUE(s.stands(PartSet::of(n, {plate, frame, pin, eye})));
+  }
+  rq.stability.base = {a.find_part("plate"), a.find_part("eye")};
+  const PlanResult r = plan(a, an.graph, rq);
+  ASSERT_FALSE(r.sequence.empty()) << r.reason;
+  // Disassembly order: the pin leaves before the eye (and every step's sides stand).
+  int pin_step = -1, eye_step = -1;
+  for (std::size_t k = 0; k < r.sequence.size(); ++k) {
+    const Operation& op = r.sequence[k];
+    for (const PartSet* side : {&op.moving, &op.still}) {
+      if (side->size() == 1 && side->contains(a.find_part("pin"))) pin_step = static_cast<int>(k);
+      if (side->size() == 1 && side->contains(a.find_part("eye"))) eye_step = static_cast<int>(k);
+    }
+  }
+  EXPECT_GE(pin_step, 0);
+  EXPECT_LT(pin_step, eye_step);
+}
+
+// Play, measured: a unit box above another, apart by a gap g. The clearance distance of the
+// pair is 5 % of the smaller diagonal, √3 · 0.05 ≈ 0.0866: a gap of 0.05 rests, one of 0.2 does
+// not. A box whose corner only is over the other's edge does not rest on it however small the
+// gap (it falls past). Interpenetrating boxes (planned with --allow-interference): the upper one
+// is held.
+TEST(Stability, PlayIsBoundedByTheClearanceDistance) {
+  for (const auto& [gap, rests] : {std::pair{0.05, true}, std::pair{0.2, false}}) {
+    Assembly a;
+    a.parts.push_back(test::make_box("floor", {0, 0, 0}, {1, 1, 1}));
+    a.parts.push_back(test::make_box("top", {0, 0, 1 + gap}, {1, 1, 2 + gap}));
+    const ConnectionGraph g = complete_assembly(a);
+    PlanRequest rq;
+    rq.stability.on = true;
+    const PlanningContext ctx(a, g, rq);
+    const Stability s(ctx);
+    EXPECT_EQ(s.stands(PartSet::all(2)), rests) << "gap " << gap;
+  }
+  {
+    Assembly a;
+    a.parts.push_back(test::make_box("floor", {0, 0, 0}, {1, 1, 1}));
+    a.parts.push_back(test::make_box("beside", {1, 1, 1.01}, {2, 2, 2.01}));  // corner over corner
+    const ConnectionGraph g = complete_assembly(a);
+    PlanRequest rq;
+    rq.stability.on = true;
+    const PlanningContext ctx(a, g, rq);
+    EXPECT_FALSE(Stability(ctx).stands(PartSet::all(2)));
+  }
+  {
+    Assembly a;
+    a.parts.push_back(test::make_box("floor", {0, 0, 0}, {1, 1, 1}));
+    a.parts.push_back(test::make_box("sunk", {0.2, 0.2, 0.9}, {0.8, 0.8, 1.9}));
+    AnalysisOptions o;
+    o.allow_interference = true;
+    const AssemblyAnalysis an = analyse_assembly(a, o);
+    ASSERT_FALSE(an.interferences.empty());
+    PlanRequest rq;
+    rq.stability.on = true;
+    const PlanningContext ctx(a, an.graph, rq);
+    const Stability s(ctx);
+    EXPECT_TRUE(s.base() == PartSet::of(2, {0}));
+    EXPECT_TRUE(s.stands(PartSet::all(2)));
+  }
 }
 
 TEST(Stability, NamedBasePartsReplaceTheLowestOnes) {

@@ -8,6 +8,14 @@
 //     lowest point lies on the product's lowest plane (within the length tolerance), or the
 //     parts named by `--base` — are held, and a part is held up by another when one of their
 //     point-plane constraints (ch. 3) forbids it to move along gravity;
+//   - parts without a real contact (a clearance link — a fit with play — an interference, or no
+//     link at all) hold one another up when one, falling along gravity by at most the pair's
+//     clearance distance (kDefaultClearanceFraction of the smaller bounding-box diagonal), lands
+//     on the other (some sample of its faces — centroid, points near the corners and edge
+//     midpoints — meets the other's faces): a pin with play in a bore rests on it; two parts that
+//     overlap, seen along gravity, only where no sample falls (two bars crossing with play) are
+//     taken as not resting; of two interpenetrating parts (planned
+//     with --allow-interference) the one whose lowest point is higher is held by the other;
 //   - a subassembly of two or more parts stands when each of its parts is held up, through a
 //     chain of such contacts inside the subassembly, by one of its base parts: no set of its
 //     parts is locally free to translate along gravity. One part alone always stands (it is
@@ -45,7 +53,12 @@ class Stability {
  private:
   Vec3 gravity_;
   PartSet base_;
-  // holds_[q]: the parts whose contacts with q forbid them to move along gravity.
+  // Pairs without a real contact: p is held by q when, falling, it lands on q within the pair's
+  // clearance distance. `touching[p]`: the parts with a real contact with p.
+  void hold_with_play(const PlanningContext& context, const std::vector<PartSet>& touching);
+
+  // holds_[q]: the parts q holds up (their contacts with q forbid them to move along gravity, or
+  // they rest on q with play).
   std::vector<PartSet> holds_;
 };
 
