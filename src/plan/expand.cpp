@@ -88,6 +88,15 @@ class Expander {
           if (!refused) refused = ExpandResult::Refusal{still_falls ? p.moving : p.still, fall};
           return true;
         }
+        // The fixture holds the base: the side with a base part stays, the other one moves (the
+        // same relative motion, reversed), so that the words add parts to the base.
+        const PartSet& base = e_.stability_->base();
+        const bool reversible =
+            p.motion.type == MotionType::translation || p.motion.type == MotionType::twist;
+        if (reversible && p.moving.intersects(base) && !p.still.intersects(base)) {
+          std::swap(p.moving, p.still);
+          p.motion = p.motion.reversed();
+        }
       }
       ++kept;
       return take_(std::move(p));

@@ -246,6 +246,18 @@ TEST(Stability, PartsRestOnOthersWithPlay) {
   }
   EXPECT_GE(pin_step, 0);
   EXPECT_LT(pin_step, eye_step);
+  // The fixture holds the base: no arc moves a side with a base part away from one without.
+  const PartSet base = r.stability->base;
+  for (int i = 0; i < r.graph.arc_count(); ++i) {
+    const AndArc& arc = r.graph.arc(i);
+    EXPECT_FALSE(r.graph.node(arc.moving).intersects(base) &&
+                 !r.graph.node(arc.still).intersects(base))
+        << "arc " << i;
+  }
+  // So the first step adds the frame to the plate, not the plate to the frame.
+  const Operation& first = r.sequence.back();
+  EXPECT_TRUE(first.still == PartSet::of(static_cast<int>(a.parts.size()), {a.find_part("plate")}))
+      << "the plate is there first";
 }
 
 // Play, measured: a unit box above another, apart by a gap g. The clearance distance of the
