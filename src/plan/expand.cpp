@@ -69,6 +69,8 @@ class Expander {
   }
 
   [[nodiscard]] bool stopped() const { return stopped_; }
+  // The stability filter, when the request asks for it.
+  [[nodiscard]] const Stability* stability() const { return stability_ ? &*stability_ : nullptr; }
 
  private:
   // The sink of one node: counts what it passes on and turns candidate counts into progress.
@@ -199,6 +201,8 @@ ExpandResult expand(Decomposer& decomposer, SeparabilityTest& separability) {
   const PartSet whole = PartSet::all(n);
   r.graph = AndOrGraph(whole);
   Expander e(decomposer, separability, r);
+  if (const Stability* s = e.stability())
+    r.stability = StabilityUsed{s->base(), s->gravity(), s->falling(whole)};
   if (context.request().graph == GraphMode::full) {
     e.full(0);
   } else if (n > 1) {

@@ -12,7 +12,6 @@
 #include "grasp/plan/decomposer.h"
 #include "grasp/plan/partitionings.h"
 #include "grasp/plan/separable.h"
-#include "grasp/plan/stability.h"
 
 namespace grasp {
 
@@ -190,23 +189,17 @@ PlanResult plan(PlanningContext& context, Decomposer& decomposer, SeparabilityTe
   if (&decomposer.context() != &context)
     throw Error("plan: the decomposer was made for another planning context");
   ExpandResult e = expand(decomposer, separability);
-  std::optional<PlanResult::StabilityUsed> stability_used;
-  if (context.request().stability.on && context.has_geometry()) {
-    const Stability stability(context);
-    stability_used = PlanResult::StabilityUsed{stability.base(), stability.gravity()};
-    const PartSet fall = stability.falling(PartSet::all(context.part_count()));
-    if (!fall.empty())
-      e.warnings.push_back("--stable: the assembled product itself does not stand: " +
-                           names_of(context.assembly(), fall) +
-                           " rest on no base part (is the up axis right? --up, --base)");
-  }
 
   PlanResult r;
   r.graph = std::move(e.graph);
   r.status = e.status;
   r.reason = std::move(e.reason);
   r.warnings = std::move(e.warnings);
-  r.stability = std::move(stability_used);
+  r.stability = std::move(e.stability);
+  if (r.stability && !r.stability->root_falling.empty() && context.has_geometry())
+    r.warnings.push_back("--stable: the assembled product itself does not stand: " +
+                         names_of(context.assembly(), r.stability->root_falling) +
+                         " rest on no base part (is the up axis right? --up, --base)");
   {
     const UpAxis up = context.request().up.value_or(
         context.has_geometry() ? context.assembly().up.value_or(UpAxis::plus_z) : UpAxis::plus_z);

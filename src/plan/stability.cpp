@@ -65,6 +65,15 @@ bool lands_on(const TriangleMesh& from, const TriangleMesh& onto, const Bvh& tre
   return false;
 }
 
+// Each part's lowest point along `up` (its least height; +∞ for a part without vertices).
+std::vector<double> lowest_points(const PlanningContext& context, const Vec3& up) {
+  const Assembly& a = context.assembly();
+  std::vector<double> out(a.parts.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t p = 0; p < a.parts.size(); ++p)
+    for (const Vec3& v : a.parts[p].mesh.vertices) out[p] = std::min(out[p], v.dot(up));
+  return out;
+}
+
 UpAxis up_axis_of(const PlanningContext& context) {
   if (context.request().up) return *context.request().up;
   if (context.has_geometry() && context.assembly().up) return *context.assembly().up;
@@ -89,20 +98,12 @@ Stability::Stability(const PlanningContext& context) {
   } else {
     // The parts on the product's lowest plane: their lowest point within the tolerance (widened
     // by the part's own mesh deflection) of the lowest point of all.
-    const Assembly& a = context.assembly();
-    std::vector<double> lowest(static_cast<std::size_t>(n),
-                               std::numeric_limits<double>::infinity());
-    double floor = std::numeric_limits<double>::infinity();
+    const std::vector<double> low = lowest_points(context, up);
+    const double floor = *std::min_element(low.begin(), low.end());
     for (int p = 0; p < n; ++p) {
-      for (const Vec3& v : a.parts[static_cast<std::size_t>(p)].mesh.vertices)
-        lowest[static_cast<std::size_t>(p)] =
-            std::min(lowest[static_cast<std::size_t>(p)], v.dot(up));
-      floor = std::min(floor, lowest[static_cast<std::size_t>(p)]);
-    }
-    const double tol = context.tolerance();
-    for (int p = 0; p < n; ++p) {
-      const double slack = tol + a.parts[static_cast<std::size_t>(p)].mesh_deflection;
-      if (lowest[static_cast<std::size_t>(p)] <= floor + slack) base_.insert(p);
+      const double slack = context.tolerance() +
+                           context.assembly().parts[static_cast<std::size_t>(p)].mesh_deflection;
+      if (low[static_cast<std::size_t>(p)] <= floor + slack) base_.insert(p);
     }
   }
   // A constraint of p against q forbids p to move along gravity when gravity points into q's
@@ -150,19 +151,14 @@ void Stability::hold_with_play(const PlanningContext& context,
   };
   // Interpenetrating pairs (planned with --allow-interference): the one whose lowest point is
   // higher sits in the other from above and is held by it.
-  const Vec3 up = -gravity_;
-  const auto lowest = [&](int p) {
-    double h = std::numeric_limits<double>::infinity();
-    for (const Vec3& v : a.parts[static_cast<std::size_t>(p)].mesh.vertices)
-      h = std::min(h, v.dot(up));
-    return h;
-  };
+  const std::vector<double> lowest = lowest_points(context, -gravity_);
   for (const Link& link : context.graph().links) {
     const bool overlap =
         std::any_of(link.contacts.begin(), link.contacts.end(),
                     [](const Contact& c) { return c.type == ContactType::interference; });
     if (!overlap) continue;
-    const double la = lowest(link.a), lb = lowest(link.b);
+    const double la = lowest[static_cast<std::size_t>(link.a)],
+                 lb = lowest[static_cast<std::size_t>(link.b)];
     if (la > lb + context.tolerance()) holds_[static_cast<std::size_t>(link.b)].insert(link.a);
     if (lb > la + context.tolerance()) holds_[static_cast<std::size_t>(link.a)].insert(link.b);
   }

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -43,6 +44,14 @@ struct ExpandStats {
   std::uint64_t unstable = 0;
 };
 
+// What the stability filter used (`--stable`): its base parts and gravity, and the parts of the
+// whole product that rest on no base part (empty when it stands).
+struct StabilityUsed {
+  PartSet base;
+  Vec3 gravity = Vec3::Zero();
+  PartSet root_falling;
+};
+
 struct ExpandResult {
   AndOrGraph graph;
   ExpandStatus status = ExpandStatus::complete;
@@ -58,6 +67,8 @@ struct ExpandResult {
     PartSet away, falling;
   };
   std::unordered_map<PartSet, Refusal, PartSetHash> unstable_only;
+  // With the stability filter: what it used.
+  std::optional<StabilityUsed> stability;
 };
 
 // Expands the whole assembly (all of the context's parts) with `decomposer` over `separability`.

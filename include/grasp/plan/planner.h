@@ -81,10 +81,6 @@ struct PlanResult {
   SequenceCost cost;
   PlanStats stats;
   // With the stability filter (PlanRequest::stability.on): the base parts it held, and gravity.
-  struct StabilityUsed {
-    PartSet base;
-    Vec3 gravity = Vec3::Zero();
-  };
   std::optional<StabilityUsed> stability;
 };
 
