@@ -7,6 +7,7 @@ foreach(format IN LISTS GRASP_FUZZ_FORMATS)
   string(REPLACE "_" "." suffix "${format}")
   add_executable(grasp_fuzz_${format} load_fuzzer.cpp)
   target_compile_definitions(grasp_fuzz_${format} PRIVATE GRASP_FUZZ_SUFFIX=".${suffix}")
+  target_include_directories(grasp_fuzz_${format} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(grasp_fuzz_${format} PRIVATE grasp::io grasp_warnings)
   target_link_options(grasp_fuzz_${format} PRIVATE -fsanitize=fuzzer)
 endforeach()
@@ -43,6 +44,7 @@ if(GRASP_BUILD_TESTS)
                      -print_final_stats=1
                      -artifact_prefix=${CMAKE_BINARY_DIR}/fuzz-findings/${target}/)
     set_tests_properties(fuzz.${target} PROPERTIES
+      WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz-findings/${target}
       FIXTURES_REQUIRED fuzz_seeds LABELS fuzz TIMEOUT 300
       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1:handle_abort=1")
   endforeach()

@@ -1,20 +1,43 @@
 // libFuzzer target for one input format (docs/robustness.md, "Fuzzing"): the input is written to
-// a file with the format's extension and loaded as the CLI loads it — the third-party readers
-// isolated in a child, ours in process. Any outcome but a LoadResult or a grasp::Error is a bug:
-// a crash or sanitizer report in this process, another exception, a hang (libFuzzer's -timeout).
+// a file with the format's extension and loaded as the CLI loads it. Any outcome but a
+// LoadResult or a grasp::Error is a bug: a crash or sanitizer report in this process, another
+// exception, a hang (libFuzzer's -timeout).
+//
+// Our own readers (OBJ, .grasp.json without third-party solids) run in process, coverage-guided.
+// For the formats the CLI isolates (isolated_reader_name), the reader runs in a worker process
+// forked once and kept while it survives — the CLI's child forks per load, which costs a fork of
+// this sanitized process and the reader's initialisation every time (about 30 ms, 33 inputs per
+// second on a 65-byte file). The worker loads each input with isolation off, as the CLI's child
+// does, and sends back the serialised result or the error, which this process deserialises (the
+// parent's side of isolation, on real readers' output). A worker that crashes, or runs longer
+// than the CLI child's limit here (4 s, under -timeout=5), is what isolation contains: it is
+// counted, the input kept in ./contained/ for triage (what a precheck could refuse first), and a
+// new worker forked.
 //
 // Built once per format with GRASP_FUZZ_SUFFIX (".ply", ".grasp.json", ...) by fuzz/CMakeLists.txt.
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <string>
 
 #include "grasp/io/load.h"
 #include "grasp/model/error.h"
+#include "io/detail/serialise.h"
 
 #ifndef GRASP_FUZZ_SUFFIX
 #error "GRASP_FUZZ_SUFFIX must name the format's extension"
@@ -32,6 +55,175 @@ const std::filesystem::path& input_path() {
   return path;
 }
 
+constexpr double kWorkerSeconds = 4.0;
+
+// Coarse meshing: the fuzzer checks that the readers and the mesher survive what they are given,
+// not the mesh's quality, and a fine mesh of a whole product's curved faces costs seconds an input.
+grasp::LoadOptions fuzz_options() {
+  grasp::LoadOptions options;
+  options.relative_deflection = 0.05;
+  options.angular_deflection = 1.0;
+  return options;
+}
+
+bool write_all(int fd, const void* data, std::size_t size) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(fd, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// Reply: a type byte ('R' serialised LoadResult, 'E' error text, 'M' out of memory, 'X' another
+// exception), eight bytes of length, the payload.
+void reply(int fd, char type, const std::string& payload) {
+  char head[9];
+  head[0] = type;
+  const std::uint64_t n = payload.size();
+  std::memcpy(head + 1, &n, 8);
+  if (!write_all(fd, head, sizeof head) || !write_all(fd, payload.data(), payload.size())) _exit(3);
+}
+
+[[noreturn]] void worker_loop(int requests, int replies) {
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
+  const rlimit no_core{0, 0};
+  ::setrlimit(RLIMIT_CORE, &no_core);
+  const int null = ::open("/dev/null", O_WRONLY);
+  if (null >= 0) {
+    ::dup2(null, STDOUT_FILENO);
+    ::dup2(null, STDERR_FILENO);
+    ::close(null);
+  }
+  const grasp::LoadOptions options = fuzz_options();  // isolation off: this process is the isolation
+  for (;;) {
+    char go = 0;
+    const ssize_t n = ::read(requests, &go, 1);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) _exit(0);
+    try {
+      reply(replies, 'R', grasp::detail::serialise(grasp::load_assembly(input_path(), options)));
+    } catch (const grasp::Error& e) {
+      reply(replies, 'E', e.what());
+    } catch (const std::bad_alloc&) {
+      reply(replies, 'M', {});
+    } catch (const std::exception& e) {
+      reply(replies, 'X', e.what());
+    } catch (...) {
+      reply(replies, 'X', "unknown exception");
+    }
+  }
+}
+
+class Worker {
+ public:
+  ~Worker() { stop(); }
+
+  // Loads input_path() in the worker; false when the worker crashed or ran out of time (it is
+  // then stopped, and the next call forks a new one).
+  bool load() {
+    if (pid_ <= 0) start();
+    if (!write_all(requests_, "L", 1)) {
+      stop();
+      return false;
+    }
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::milliseconds(static_cast<int>(kWorkerSeconds * 1000));
+    std::string buffer;
+    char chunk[1 << 16];
+    for (;;) {
+      if (buffer.size() >= 9) {
+        std::uint64_t n = 0;
+        std::memcpy(&n, buffer.data() + 1, 8);
+        if (buffer.size() - 9 >= n) break;
+      }
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                            deadline - std::chrono::steady_clock::now())
+                            .count();
+      if (left <= 0) {
+        stop();
+        return false;
+      }
+      pollfd pfd{replies_, POLLIN, 0};
+      const int ready = ::poll(&pfd, 1, static_cast<int>(left));
+      if (ready < 0 && errno == EINTR) continue;
+      if (ready <= 0) continue;
+      const ssize_t n = ::read(replies_, chunk, sizeof chunk);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {  // the worker died
+        stop();
+        return false;
+      }
+      buffer.append(chunk, static_cast<std::size_t>(n));
+    }
+    if (buffer[0] == 'R') {
+      // The parent's side of isolation on what the reader really made: must read back whole.
+      try {
+        (void)grasp::detail::deserialise(std::string_view(buffer).substr(9),
+                                         input_path().string());
+      } catch (const grasp::Error& e) {
+        std::fprintf(stderr, "fuzz: a serialised result did not read back: %s\n", e.what());
+        std::abort();
+      }
+    } else if (buffer[0] == 'X') {
+      // The CLI reports it ("the reader failed (...)"), but an exception that is neither a
+      // grasp::Error nor bad_alloc out of our readers' code is a bug to look at.
+      std::fprintf(stderr, "fuzz: the reader threw %s\n", buffer.c_str() + 9);
+    }
+    return true;
+  }
+
+ private:
+  void start() {
+    int req[2], rep[2];
+    if (::pipe2(req, O_CLOEXEC) != 0 || ::pipe2(rep, O_CLOEXEC) != 0) std::abort();
+    std::fflush(nullptr);
+    pid_ = ::fork();
+    if (pid_ < 0) std::abort();
+    if (pid_ == 0) {
+      ::close(req[1]);
+      ::close(rep[0]);
+      worker_loop(req[0], rep[1]);
+    }
+    ::close(req[0]);
+    ::close(rep[1]);
+    requests_ = req[1];
+    replies_ = rep[0];
+  }
+
+  void stop() {
+    if (pid_ <= 0) return;
+    ::close(requests_);
+    ::close(replies_);
+    ::kill(pid_, SIGKILL);
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    pid_ = -1;
+  }
+
+  pid_t pid_ = -1;
+  int requests_ = -1, replies_ = -1;
+};
+
+// Keeps an input the worker did not survive, under ./contained/ (the working directory
+// scripts/fuzz and the tests give the fuzzer is its findings directory).
+void keep_contained(const std::uint8_t* data, std::size_t size) {
+  static int kept = 0;
+  if (kept >= 100) return;  // enough for triage
+  std::error_code ec;
+  std::filesystem::create_directories("contained", ec);
+  char name[64];
+  std::snprintf(name, sizeof name, "contained/%d-%d%s", static_cast<int>(::getpid()), kept++,
+                GRASP_FUZZ_SUFFIX);
+  std::ofstream out(name, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -39,10 +231,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::ofstream out(input_path(), std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
-  grasp::LoadOptions options;
-  options.isolation.enabled = true;
-  options.isolation.seconds = 4.0;  // under libFuzzer's -timeout of 5 s
-  options.isolation.memory_bytes = 0;
+  static const bool isolated = !grasp::isolated_reader_name(input_path()).empty();
+  if (isolated) {
+    static Worker worker;
+    if (!worker.load()) keep_contained(data, size);
+    return 0;
+  }
+  const grasp::LoadOptions options = fuzz_options();
   try {
     (void)grasp::load_assembly(input_path(), options);
   } catch (const grasp::Error&) {

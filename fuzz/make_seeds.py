@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Writes the seed corpora of the fuzz targets, one directory per target: the small files of
-tests/data and data/assemblies in each format (at most 64 KiB; not tests/data/damaged, whose
+tests/data and data/assemblies in each format (at most 64 KiB, less for the formats OpenCASCADE
+reads, FORMAT_LIMIT; not tests/data/damaged, whose
 files are kept crashes), and for the binary formats the test data lacks — binary STL and PLY,
 GLB — a unit cube written here. scripts/fuzz runs it; the seeds are not committed twice.
 
@@ -18,6 +19,10 @@ import struct
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 CORPUS = ROOT / "build-asan" / "seeds"
 LIMIT = 64 * 1024
+# Smaller caps where one load of a whole product costs a second under the sanitizers (OpenCASCADE
+# translating and meshing, the CSG of .grasp.json): the mutations of small files reach the same
+# reader code, dozens of times faster.
+FORMAT_LIMIT = {"step": 24 * 1024, "iges": 24 * 1024, "brep": 24 * 1024, "grasp_json": 2 * 1024}
 FORMATS = {
     "obj": [".obj"], "stl": [".stl"], "ply": [".ply"], "gltf": [".gltf"], "glb": [".glb"],
     "step": [".step", ".stp"], "iges": [".iges", ".igs"], "brep": [".brep"],
@@ -99,6 +104,8 @@ def main():
             name = path.name.lower()
             for fmt, suffixes in FORMATS.items():
                 if any(name.endswith(s) for s in suffixes):
+                    if path.stat().st_size > FORMAT_LIMIT.get(fmt, LIMIT):
+                        break
                     target = CORPUS / fmt / (path.relative_to(ROOT).as_posix().replace("/", "_"))
                     shutil.copyfile(path, target)
                     break
