@@ -76,6 +76,7 @@ add_library(grasp::blocking ALIAS grasp_blocking)
 add_subdirectory(motion)
 add_subdirectory(sweep)
 add_subdirectory(plan)
+add_subdirectory(extended)
 
 add_library(grasp_report
   report/detail/numbers.cpp

@@ -46,6 +46,10 @@ grasp_test(grasp_blocking_tests
   blocking/ndbg_test.cpp
 )
 target_link_libraries(grasp_blocking_tests PRIVATE grasp::blocking gmpxx gmp)
+grasp_test(grasp_extended_tests
+  extended/extended_ndbg_test.cpp
+)
+target_link_libraries(grasp_extended_tests PRIVATE grasp::extended)
 grasp_test(grasp_io_tests
   io/mesh_reader_test.cpp
   io/curved_facets_test.cpp

@@ -1,0 +1,269 @@
+// Pieces, their pairs' regions and the queries of the extended NDBG (docs/extended.md); the
+// exact arrangement itself is detail::SphereArrangement.
+#include "grasp/extended/extended_ndbg.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "extended/detail/sphere_arrangement.h"
+#include "grasp/model/error.h"
+
+namespace grasp {
+namespace {
+
+// Appends `d` (normalised) unless it or its opposite is there already (to round-off only: the
+// directions are candidates of a test whose answer is checked exactly, so merging is for speed).
+void add_direction(std::vector<Vec3>& out, const Vec3& d) {
+  const double n = d.norm();
+  if (!(n > 0) || !std::isfinite(n)) return;
+  const Vec3 u = d / n;
+  for (const Vec3& o : out)
+    if (std::abs(std::abs(o.dot(u)) - 1.0) < 1e-15) return;
+  out.push_back(u);
+}
+
+// A direction h with h·(q − p) > 0 for every vertex p of P and q of Q, by the separating-axis
+// theorem for convex polytopes (a face normal of either, or a cross product of an edge of each),
+// the candidate with the widest gap; none when the pieces meet.
+std::optional<Vec3> separating_axis(const ConvexPiece& p, const ConvexPiece& q) {
+  std::optional<Vec3> best;
+  double best_gap = 0.0;
+  auto try_axis = [&](const Vec3& a) {
+    double p_lo = std::numeric_limits<double>::infinity(), p_hi = -p_lo;
+    double q_lo = p_lo, q_hi = -p_lo;
+    for (const Vec3& v : p.vertices) {
+      const double t = a.dot(v);
+      p_lo = std::min(p_lo, t);
+      p_hi = std::max(p_hi, t);
+    }
+    for (const Vec3& v : q.vertices) {
+      const double t = a.dot(v);
+      q_lo = std::min(q_lo, t);
+      q_hi = std::max(q_hi, t);
+    }
+    if (q_lo - p_hi > best_gap) {
+      best_gap = q_lo - p_hi;
+      best = a;
+    }
+    if (p_lo - q_hi > best_gap) {
+      best_gap = p_lo - q_hi;
+      best = Vec3(-a);
+    }
+  };
+  for (const Vec3& n : p.normals) try_axis(n);
+  for (const Vec3& n : q.normals) try_axis(n);
+  for (const Vec3& e : p.edges) {
+    for (const Vec3& f : q.edges) {
+      const Vec3 c = e.cross(f);
+      const double n = c.norm();
+      if (n > 1e-12) try_axis(c / n);
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+ConvexPiece triangle_piece(int part, const Vec3& a, const Vec3& b, const Vec3& c) {
+  ConvexPiece piece;
+  piece.part = part;
+  piece.vertices = {a, b, c};
+  add_direction(piece.normals, (b - a).cross(c - a));
+  add_direction(piece.edges, b - a);
+  add_direction(piece.edges, c - b);
+  add_direction(piece.edges, a - c);
+  return piece;
+}
+
+ConvexPiece convex_piece(int part, const TriangleMesh& mesh) {
+  ConvexPiece piece;
+  piece.part = part;
+  std::vector<char> used(mesh.vertices.size(), 0);
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) used[static_cast<std::size_t>(t[k])] = 1;
+    const Vec3 a = mesh.vertices[static_cast<std::size_t>(t[0])];
+    const Vec3 b = mesh.vertices[static_cast<std::size_t>(t[1])];
+    const Vec3 c = mesh.vertices[static_cast<std::size_t>(t[2])];
+    add_direction(piece.normals, (b - a).cross(c - a));
+    add_direction(piece.edges, b - a);
+    add_direction(piece.edges, c - b);
+    add_direction(piece.edges, a - c);
+  }
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+    if (used[i]) piece.vertices.push_back(mesh.vertices[i]);
+  return piece;
+}
+
+std::vector<ConvexPiece> erode(const ConvexPiece& piece, double e, const Vec3& outward) {
+  if (!(e > 0)) return {piece};
+  ConvexPiece out = piece;
+  if (piece.vertices.size() == 3 && piece.normals.size() <= 1) {
+    const Vec3 &a = piece.vertices[0], &b = piece.vertices[1], &c = piece.vertices[2];
+    const double la = (c - b).norm(), lb = (a - c).norm(), lc = (b - a).norm();
+    const double perimeter = la + lb + lc;
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    if (!(perimeter > 0) || !(area > 0)) return {};
+    const double r = 2.0 * area / perimeter;
+    if (r <= e) return {};
+    const Vec3 incentre = (la * a + lb * b + lc * c) / perimeter;
+    const double s = (r - e) / r;
+    Vec3 shift = Vec3::Zero();
+    if (outward.norm() > 0) shift = -e * outward.normalized();
+    for (Vec3& v : out.vertices) v = incentre + s * (v - incentre) + shift;
+    return {out};
+  }
+  Vec3 centroid = Vec3::Zero();
+  for (const Vec3& v : piece.vertices) centroid += v;
+  centroid /= static_cast<double>(piece.vertices.size());
+  double least = std::numeric_limits<double>::infinity();
+  for (const Vec3& n : piece.normals) {
+    double hi = -std::numeric_limits<double>::infinity();
+    for (const Vec3& v : piece.vertices) hi = std::max(hi, n.dot(v - centroid));
+    double lo = std::numeric_limits<double>::infinity();
+    for (const Vec3& v : piece.vertices) lo = std::min(lo, n.dot(v - centroid));
+    least = std::min({least, hi, -lo});  // each normal line bounds the piece on both sides
+  }
+  if (!(least > e)) return {};
+  const double s = 1.0 - e / least;
+  for (Vec3& v : out.vertices) v = centroid + s * (v - centroid);
+  return {out};
+}
+
+ExtendedNdbg::ExtendedNdbg(int parts, const std::vector<ConvexPiece>& pieces,
+                           const std::vector<DirectionalConstraint>& contacts)
+    : parts_(parts) {
+  const auto start = std::chrono::steady_clock::now();
+  if (parts < 0) throw Error("extended NDBG: a negative part count");
+  arc_of_.assign(static_cast<std::size_t>(parts), std::vector<int>(static_cast<std::size_t>(parts), -1));
+  auto arc = [&](int i, int j) {
+    int& id = arc_of_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+    if (id < 0) {
+      id = static_cast<int>(arcs_.size());
+      arcs_.emplace_back(i, j);
+      regions_of_.emplace_back();
+    }
+    return id;
+  };
+  for (const ConvexPiece& p : pieces)
+    if (p.part < 0 || p.part >= parts || p.vertices.empty())
+      throw Error("extended NDBG: a piece of part " + std::to_string(p.part) + " of " +
+                  std::to_string(parts) + " parts, or without vertices");
+  std::vector<detail::SphereRegion> regions;
+  auto add = [&](detail::SphereRegion r) {
+    regions_of_[static_cast<std::size_t>(r.arc)].push_back(static_cast<int>(regions.size()));
+    regions.push_back(std::move(r));
+  };
+  for (std::size_t a = 0; a < pieces.size(); ++a) {
+    for (std::size_t b = a + 1; b < pieces.size(); ++b) {
+      const ConvexPiece& p = pieces[a];
+      const ConvexPiece& q = pieces[b];
+      if (p.part == q.part) continue;
+      ++stats_.piece_pairs;
+      const std::optional<Vec3> h = separating_axis(p, q);
+      for (int side = 0; side < 2; ++side) {
+        // side 0: p's part moving into q's (C = q ⊖ p); side 1 the reverse.
+        const ConvexPiece& moving = side == 0 ? p : q;
+        const ConvexPiece& still = side == 0 ? q : p;
+        detail::SphereRegion r;
+        r.arc = arc(moving.part, still.part);
+        if (!h) {
+          r.kind = detail::SphereRegion::Kind::whole;
+        } else {
+          r.kind = detail::SphereRegion::Kind::cone;
+          r.axis = side == 0 ? *h : Vec3(-*h);
+          r.heads.reserve(moving.vertices.size() * still.vertices.size());
+          for (const Vec3& s : still.vertices) {
+            for (const Vec3& m : moving.vertices) {
+              r.heads.push_back(s);
+              r.tails.push_back(m);
+            }
+          }
+        }
+        add(std::move(r));
+      }
+    }
+  }
+  for (const DirectionalConstraint& c : contacts) {
+    if (c.moving < 0 || c.moving >= parts || c.still < 0 || c.still >= parts ||
+        c.moving == c.still)
+      throw Error("extended NDBG: a contact constraint between parts " +
+                  std::to_string(c.moving) + " and " + std::to_string(c.still));
+    detail::SphereRegion r;
+    r.kind = detail::SphereRegion::Kind::half;
+    r.arc = arc(c.moving, c.still);
+    r.normal = c.normal;
+    add(std::move(r));
+    ++stats_.contact_regions;
+  }
+  stats_.pieces = static_cast<std::int64_t>(pieces.size());
+  sphere_ = std::make_unique<detail::SphereArrangement>(regions);
+  const detail::SphereStats& s = sphere_->stats();
+  stats_.regions = s.regions;
+  stats_.whole_regions = s.wholes;
+  stats_.flat_regions = s.flat;
+  stats_.boundary_arcs = s.boundary_arcs;
+  stats_.vertices = s.vertices;
+  stats_.edges = s.edges;
+  stats_.faces = s.faces;
+  stats_.build_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+ExtendedNdbg::~ExtendedNdbg() = default;
+ExtendedNdbg::ExtendedNdbg(ExtendedNdbg&&) noexcept = default;
+ExtendedNdbg& ExtendedNdbg::operator=(ExtendedNdbg&&) noexcept = default;
+
+int ExtendedNdbg::arc_id(int i, int j) const {
+  if (i < 0 || j < 0 || i >= parts_ || j >= parts_) return -1;
+  return arc_of_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+}
+
+bool ExtendedNdbg::traverse(
+    const std::function<bool(const ExtendedCell&, const BlockingGraph&)>& visit) {
+  BlockingGraph g(parts_, arcs_);
+  const bool done = sphere_->traverse(g, [&](const detail::SphereCell& c, const BlockingGraph& dbg) {
+    ExtendedCell cell;
+    cell.kind = c.kind == detail::SphereCellKind::vertex ? NdbgCellKind::vertex
+                : c.kind == detail::SphereCellKind::edge ? NdbgCellKind::edge
+                                                         : NdbgCellKind::face;
+    cell.direction = c.direction;
+    cell.edge_point = c.edge_point;
+    cell.inward = c.inward;
+    return visit(cell, dbg);
+  });
+  stats_.crossings = sphere_->stats().crossings;
+  return done;
+}
+
+std::vector<std::vector<int>> ExtendedNdbg::weights_at(const std::vector<Vec3>& directions) {
+  BlockingGraph g(parts_, arcs_);
+  auto w = sphere_->weights_at(g, directions);
+  stats_.crossings = sphere_->stats().crossings;
+  return w;
+}
+
+bool ExtendedNdbg::separates(const PartSet& moving, const Vec3& d) const {
+  for (std::size_t a = 0; a < arcs_.size(); ++a) {
+    const auto [i, j] = arcs_[a];
+    if (!moving.contains(i) || moving.contains(j)) continue;
+    for (const int r : regions_of_[a])
+      if (sphere_->contains(r, d)) return false;
+  }
+  return true;
+}
+
+std::optional<Vec3> ExtendedNdbg::certified_direction(const ExtendedCell& cell,
+                                                      const PartSet& moving) const {
+  if (separates(moving, cell.direction)) return cell.direction;
+  if (cell.kind != NdbgCellKind::face) return std::nullopt;
+  for (double eps = 1e-1; eps >= 1e-13; eps *= 0.1) {
+    const Vec3 d = (cell.edge_point + eps * cell.inward).normalized();
+    if (separates(moving, d)) return d;
+  }
+  return std::nullopt;
+}
+
+}  // namespace grasp
