@@ -18,7 +18,7 @@
 // (the region's inner normal)·(the halfedge's left normal): exact.
 #include "extended/detail/sphere_arrangement.h"
 
-#include <CGAL/Arr_batched_point_location.h>
+#include <CGAL/Arr_naive_point_location.h>
 #include <CGAL/Arr_consolidated_curve_data_traits_2.h>
 #include <CGAL/Arr_extended_dcel.h>
 #include <CGAL/Arr_geodesic_arc_on_sphere_traits_2.h>
@@ -30,6 +30,9 @@
 #include <CGAL/property_map.h>
 
 #include <algorithm>
+#include <array>
+#include <map>
+#include <string>
 #include <cmath>
 #include <numeric>
 #include <unordered_map>
@@ -438,39 +441,60 @@ std::vector<std::vector<int>> SphereArrangement::weights_at(BlockingGraph& g,
   }
   using Result = CGAL::Arr_point_location_result<Arrangement>::Type;
   std::vector<std::pair<Geo::Point_2, Result>> located;
-  CGAL::locate(m.arr, points.begin(), points.end(), std::back_inserter(located));
-  // The located points come back in another order: match them to the queries exactly.
-  std::unordered_map<const void*, std::vector<std::size_t>> at_face, at_edge, at_vertex;
-  std::vector<std::size_t> order(points.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  auto less = [&](std::size_t a, std::size_t b) {
-    return m.traits.compare_xy_2_object()(points[a], points[b]) == CGAL::SMALLER;
+  // Naive point location, O(arrangement) per query: CGAL 5.5's batched point location on the
+  // sphere crashed on a query at a pole and, in the rotated frame, returned wrong faces
+  // (RandomBoxAssembliesMatchTheRayOracleInEveryCell fails with it).
+  CGAL::Arr_naive_point_location<Arrangement> pl(m.arr);
+  for (const Geo::Point_2& p : points) located.emplace_back(p, pl.locate(p));
+  // The located points come back in another order, as new points: match each to the queries
+  // equal to it, candidates found by their rounded unit vectors, equality decided exactly.
+  auto unit = [](const Geo::Point_2& p) {
+    Vec3 v(CGAL::to_double(p.dx()), CGAL::to_double(p.dy()), CGAL::to_double(p.dz()));
+    return Vec3(v / v.norm());
   };
-  std::sort(order.begin(), order.end(), less);
-  for (const auto& [p, where] : located) {
-    // All queries equal to p (directions may repeat).
-    auto lo = std::lower_bound(order.begin(), order.end(), p, [&](std::size_t a, const Geo::Point_2& q) {
-      return m.traits.compare_xy_2_object()(points[a], q) == CGAL::SMALLER;
-    });
-    for (; lo != order.end() && m.traits.compare_xy_2_object()(points[*lo], p) == CGAL::EQUAL; ++lo) {
-      if (const auto* f = boost::get<Arrangement::Face_const_handle>(&where)) {
-        at_face[&**f].push_back(*lo);
-      } else if (const auto* e = boost::get<Arrangement::Halfedge_const_handle>(&where)) {
-        // One key per edge: the halfedge of the pair with the lower address.
-        const void* a = &**e;
-        const void* b = &*(*e)->twin();
-        at_edge[std::min(a, b)].push_back(*lo);
-      } else if (const auto* v = boost::get<Arrangement::Vertex_const_handle>(&where)) {
-        at_vertex[&**v].push_back(*lo);
+  std::vector<std::pair<double, std::size_t>> by_x;
+  by_x.reserve(points.size());
+  for (std::size_t q = 0; q < points.size(); ++q) by_x.emplace_back(unit(points[q]).x(), q);
+  std::sort(by_x.begin(), by_x.end());
+  std::vector<char> matched(points.size(), 0);
+  auto equal_queries = [&](const Geo::Point_2& p) {
+    std::vector<std::size_t> out_q;
+    const Vec3 u = unit(p);
+    auto it = std::lower_bound(by_x.begin(), by_x.end(), std::make_pair(u.x() - 1e-9, std::size_t{0}));
+    for (; it != by_x.end() && it->first <= u.x() + 1e-9; ++it) {
+      const std::size_t q = it->second;
+      if (matched[q]) continue;
+      if (static_cast<const K::Direction_3&>(points[q]) == static_cast<const K::Direction_3&>(p)) {
+        matched[q] = 1;
+        out_q.push_back(q);
       }
     }
+    return out_q;
+  };
+  std::unordered_map<const void*, std::vector<std::size_t>> at_face, at_edge, at_vertex;
+  for (const auto& [p, where] : located) {
+    const std::vector<std::size_t> same = equal_queries(p);
+    std::vector<std::size_t>* cell = nullptr;
+    if (const auto* f = boost::get<Arrangement::Face_const_handle>(&where)) {
+      cell = &at_face[&**f];
+    } else if (const auto* e = boost::get<Arrangement::Halfedge_const_handle>(&where)) {
+      // One key per edge: the halfedge of the pair with the lower address.
+      const void* a = &**e;
+      const void* b = &*(*e)->twin();
+      cell = &at_edge[std::min(a, b)];
+    } else if (const auto* v = boost::get<Arrangement::Vertex_const_handle>(&where)) {
+      cell = &at_vertex[&**v];
+    } else {
+      throw Error("extended NDBG: point location returned no cell");
+    }
+    cell->insert(cell->end(), same.begin(), same.end());
   }
   std::size_t found = 0;
-  walk(g, [&](const SphereCell& cell, const void* key, const BlockingGraph&) {
+  walk(g, [&](const SphereCell& cell, const void* handle, const BlockingGraph&) {
     auto& map = cell.kind == SphereCellKind::face   ? at_face
                 : cell.kind == SphereCellKind::edge ? at_edge
                                                     : at_vertex;
-    const auto it = map.find(key);
+    const auto it = map.find(handle);
     if (it != map.end()) {
       const std::vector<int> w = snapshot();
       for (const std::size_t q : it->second) out[q] = w;

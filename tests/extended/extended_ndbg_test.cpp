@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -92,6 +94,111 @@ TEST(ExtendedNdbg, TraversalVisitsEveryCellOnceAndEndsAtZero) {
   EXPECT_EQ(e, ndbg.stats().edges);
   EXPECT_EQ(f, ndbg.stats().faces);
   EXPECT_GE(v - e + f, 2);  // Euler on the sphere: 1 + the number of connected components
+}
+
+
+// ---------------------------------------------------------------------------------------------
+// Random box assemblies against oracles without arrangement code.
+
+struct BoxAssembly {
+  std::vector<Vec3> lo, hi;
+  std::vector<int> part;  // of each box
+  int parts = 0;
+};
+
+// k disjoint axis-aligned boxes with integer corners in [0, 12)³ (every pair at least one unit
+// apart along some axis), linked at random into n parts as in Table 5.1.
+BoxAssembly random_boxes(std::mt19937& rng, int k, int n) {
+  BoxAssembly a;
+  a.parts = n;
+  std::uniform_int_distribution<int> corner(0, 10), size(1, 3), which(0, n - 1);
+  while (static_cast<int>(a.lo.size()) < k) {
+    Vec3 lo(corner(rng), corner(rng), corner(rng));
+    Vec3 hi = lo + Vec3(size(rng), size(rng), size(rng));
+    bool apart = true;
+    for (std::size_t b = 0; b < a.lo.size() && apart; ++b) {
+      bool separated = false;
+      for (int c = 0; c < 3; ++c)
+        if (hi[c] + 1 <= a.lo[b][c] || a.hi[b][c] + 1 <= lo[c]) separated = true;
+      apart = separated;
+    }
+    if (!apart) continue;
+    a.lo.push_back(lo);
+    a.hi.push_back(hi);
+    // The first n boxes make sure every part has one.
+    a.part.push_back(static_cast<int>(a.part.size()) < n ? static_cast<int>(a.part.size()) : which(rng));
+  }
+  return a;
+}
+
+std::vector<ConvexPiece> pieces_of(const BoxAssembly& a) {
+  std::vector<ConvexPiece> pieces;
+  for (std::size_t b = 0; b < a.lo.size(); ++b) pieces.push_back(box_piece(a.part[b], a.lo[b], a.hi[b]));
+  return pieces;
+}
+
+// Box p moving along d meets box q when the ray {t·d : t > 0} meets the open box of differences
+// (q.lo − p.hi, q.hi − p.lo): the slab test with strict inequalities.
+bool ray_meets_open_box(const Vec3& d, const Vec3& lo, const Vec3& hi) {
+  double enter = 0.0, leave = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 3; ++c) {
+    if (d[c] == 0.0) {
+      if (!(lo[c] < 0.0 && 0.0 < hi[c])) return false;
+      continue;
+    }
+    double t0 = lo[c] / d[c], t1 = hi[c] / d[c];
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+  }
+  return enter < leave;
+}
+
+std::vector<std::vector<int>> brute_weights(const BoxAssembly& a, const Vec3& d) {
+  std::vector<std::vector<int>> w(static_cast<std::size_t>(a.parts), std::vector<int>(static_cast<std::size_t>(a.parts), 0));
+  for (std::size_t p = 0; p < a.lo.size(); ++p)
+    for (std::size_t q = 0; q < a.lo.size(); ++q)
+      if (a.part[p] != a.part[q] && ray_meets_open_box(d, a.lo[q] - a.hi[p], a.hi[q] - a.lo[p]))
+        ++w[static_cast<std::size_t>(a.part[p])][static_cast<std::size_t>(a.part[q])];
+  return w;
+}
+
+// Random directions (generic: in faces) and the 26 lattice directions with coordinates in
+// {−1, 0, 1} (on edges and at vertices of these arrangements, whose boundaries are spanned by
+// integer differences).
+std::vector<Vec3> test_directions(std::mt19937& rng, int random) {
+  std::vector<Vec3> dirs;
+  std::normal_distribution<double> g;
+  for (int i = 0; i < random; ++i) dirs.emplace_back(g(rng), g(rng), g(rng));
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z)
+        if (x != 0 || y != 0 || z != 0) dirs.emplace_back(x, y, z);
+  return dirs;
+}
+
+TEST(ExtendedNdbg, RandomBoxAssembliesMatchTheRayOracleInEveryCell) {
+  std::mt19937 rng(5150);
+  int directions = 0;
+  for (int sample = 0; sample < 24; ++sample) {
+    const int k = 4 + sample % 5, n = 2 + sample % 3;
+    const BoxAssembly a = random_boxes(rng, k, n);
+    ExtendedNdbg ndbg(n, pieces_of(a), {});
+    const std::vector<Vec3> dirs = test_directions(rng, 400);
+    const auto w = ndbg.weights_at(dirs);
+    for (std::size_t q = 0; q < dirs.size(); ++q) {
+      const auto brute = brute_weights(a, dirs[q]);
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+          if (i == j) continue;
+          ASSERT_EQ((Weights{ndbg, w[q]}(i, j)), brute[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)])
+              << "sample " << sample << ", direction " << dirs[q].transpose() << ", arc " << i << " -> " << j;
+        }
+      }
+      ++directions;
+    }
+  }
+  EXPECT_GE(directions, 10000);
 }
 
 }  // namespace
