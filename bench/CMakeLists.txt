@@ -23,3 +23,7 @@ target_link_libraries(grasp_products_table PRIVATE grasp::core CLI11::CLI11 gras
 add_executable(grasp_load_bench load_bench.cpp)
 target_compile_definitions(grasp_load_bench PRIVATE GRASP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(grasp_load_bench PRIVATE grasp::core benchmark::benchmark grasp_warnings)
+
+# Table 5.1 (thesis §5.8): the extended NDBG of random blocks; scripts/bench-extended prints it.
+add_executable(grasp_extended_bench extended_bench.cpp)
+target_link_libraries(grasp_extended_bench PRIVATE grasp::extended benchmark::benchmark grasp_warnings)

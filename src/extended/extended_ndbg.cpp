@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 
 #include "extended/detail/sphere_arrangement.h"
@@ -63,6 +64,24 @@ std::optional<Vec3> separating_axis(const ConvexPiece& p, const ConvexPiece& q) 
     }
   }
   return best;
+}
+
+// The pieces with every vertex coordinate rounded to a multiple of 2^(e − 31), 2^e the least
+// power of two at or above the largest magnitude: integers below 2^31 in that unit, whose
+// differences, and those times the arrangement's small integer rotation, are exact in doubles.
+// A vertex moves by at most 2^−32 of the largest coordinate.
+std::vector<ConvexPiece> snapped(std::vector<ConvexPiece> pieces) {
+  double largest = 0.0;
+  for (const ConvexPiece& p : pieces)
+    for (const Vec3& v : p.vertices) largest = std::max(largest, v.cwiseAbs().maxCoeff());
+  if (!(largest > 0) || !std::isfinite(largest)) return pieces;
+  int e = 0;
+  std::frexp(largest, &e);  // largest < 2^e
+  const double unit = std::ldexp(1.0, e - 31);
+  for (ConvexPiece& p : pieces)
+    for (Vec3& v : p.vertices)
+      for (int c = 0; c < 3; ++c) v[c] = std::nearbyint(v[c] / unit) * unit;
+  return pieces;
 }
 
 }  // namespace
@@ -132,9 +151,10 @@ std::vector<ConvexPiece> erode(const ConvexPiece& piece, double e, const Vec3& o
   return {out};
 }
 
-ExtendedNdbg::ExtendedNdbg(int parts, const std::vector<ConvexPiece>& pieces,
+ExtendedNdbg::ExtendedNdbg(int parts, const std::vector<ConvexPiece>& given,
                            const std::vector<DirectionalConstraint>& contacts)
     : parts_(parts) {
+  const std::vector<ConvexPiece> pieces = snapped(given);
   const auto start = std::chrono::steady_clock::now();
   if (parts < 0) throw Error("extended NDBG: a negative part count");
   arc_of_.assign(static_cast<std::size_t>(parts), std::vector<int>(static_cast<std::size_t>(parts), -1));
@@ -258,12 +278,49 @@ bool ExtendedNdbg::separates(const PartSet& moving, const Vec3& d) const {
 std::optional<Vec3> ExtendedNdbg::certified_direction(const ExtendedCell& cell,
                                                       const PartSet& moving) const {
   if (separates(moving, cell.direction)) return cell.direction;
-  if (cell.kind != NdbgCellKind::face) return std::nullopt;
+  if (cell.kind != NdbgCellKind::face) {
+    const Vec3& d = cell.direction;
+    const double big = d.cwiseAbs().maxCoeff();
+    for (int k = 1; k <= 24; ++k) {
+      const Vec3 r((d / big * k).array().round());
+      if (r.norm() > 0 && (r.normalized() - d).norm() < 1e-6 && separates(moving, r))
+        return r.normalized();
+    }
+    return std::nullopt;
+  }
   for (double eps = 1e-1; eps >= 1e-13; eps *= 0.1) {
     const Vec3 d = (cell.edge_point + eps * cell.inward).normalized();
     if (separates(moving, d)) return d;
   }
   return std::nullopt;
+}
+
+std::vector<RemovableSet> ExtendedNdbg::removable_sets(const std::vector<PartSet>* neighbours) {
+  std::map<PartSet, RemovableSet> found;
+  traverse([&](const ExtendedCell& cell, const BlockingGraph& g) {
+    const ReducedGraph r = reduce(g);
+    auto take = [&](const PartSet& s) {
+      auto [it, fresh] = found.try_emplace(s);
+      RemovableSet& out = it->second;
+      if (!fresh && out.certified) return;
+      const std::optional<Vec3> d = certified_direction(cell, s);
+      if (fresh || d) {
+        out.moving = s;
+        out.direction = d ? *d : cell.direction;
+        out.certified = d.has_value();
+        out.cell = cell.kind;
+      }
+    };
+    if (neighbours != nullptr)
+      conn_subassemblies(r, *neighbours, take);
+    else
+      all_subassemblies(r, take);
+    return true;
+  });
+  std::vector<RemovableSet> out;
+  out.reserve(found.size());
+  for (auto& [set, r] : found) out.push_back(std::move(r));
+  return out;
 }
 
 }  // namespace grasp

@@ -16,6 +16,11 @@
 // runs along its curve is on the side where normal·d > 0, the twin's face on the other side.
 // Whether the face of a halfedge lies inside a region bounded on its edge is then the sign of
 // (the region's inner normal)·(the halfedge's left normal): exact.
+// CGAL here runs single-threaded (a mutex serialises every use, cgal_mutex below): with its thread support
+// every exact evaluation of a lazy number went through std::call_once and a futex system call,
+// two fifths of the run time.
+#define CGAL_HAS_NO_THREADS 1
+
 #include "extended/detail/sphere_arrangement.h"
 
 #include <CGAL/Arr_naive_point_location.h>
@@ -30,6 +35,7 @@
 #include <CGAL/property_map.h>
 
 #include <algorithm>
+#include <mutex>
 #include <array>
 #include <map>
 #include <string>
@@ -42,6 +48,14 @@
 
 namespace grasp::detail {
 namespace {
+
+// CGAL's lazy numbers share static objects, without thread support unguarded: one arrangement at
+// a time in the process (construction, walks, queries, destruction).
+// Recursive: a walk's visitor may ask contains().
+std::recursive_mutex& cgal_mutex() {
+  static std::recursive_mutex m;
+  return m;
+}
 
 using K = CGAL::Exact_predicates_exact_constructions_kernel;
 using Vector = K::Vector_3;
@@ -76,6 +90,32 @@ Vector exact(const Vec3& v) {
   return Vector(kRot[0][0] * x.x() + kRot[0][1] * x.y() + kRot[0][2] * x.z(),
                 kRot[1][0] * x.x() + kRot[1][1] * x.y() + kRot[1][2] * x.z(),
                 kRot[2][0] * x.x() + kRot[2][1] * x.y() + kRot[2][2] * x.z());
+}
+
+// a + b exactly in doubles, or nothing (Knuth's two-sum: the rounding error must be zero).
+bool exact_sum(double a, double b, double& s) {
+  s = a + b;
+  const double bb = s - a;
+  return (a - (s - bb)) + (b - bb) == 0.0 && std::isfinite(s);
+}
+
+// The rotated difference M·(h − t) when every step of it is exact in doubles (the extended NDBG
+// snaps piece vertices to a grid for this: docs/extended.md), as a vector of exact leaves; else
+// the lazy exact construction. Leaves keep the predicates' exact fallbacks short.
+Vector exact_difference(const Vec3& h, const Vec3& t) {
+  double d[3], r[3];
+  bool ok = true;
+  for (int i = 0; i < 3 && ok; ++i) ok = exact_sum(h[i], -t[i], d[i]);
+  for (int i = 0; i < 3 && ok; ++i) {
+    double acc = 0.0;
+    for (int j = 0; j < 3 && ok; ++j) {
+      const double p = kRot[i][j] * d[j];
+      ok = std::fma(static_cast<double>(kRot[i][j]), d[j], -p) == 0.0 && exact_sum(acc, p, acc);
+    }
+    r[i] = acc;
+  }
+  if (ok) return Vector(r[0], r[1], r[2]);
+  return exact(h) - exact(t);
 }
 
 // A vector of the rotated frame back in the model's, as a unit double vector.
@@ -177,10 +217,13 @@ void SphereArrangement::Impl::add_region(const SphereRegion& in,
     if (n == 0 || in.tails.size() != n) throw Error("extended NDBG: a cone without generators");
     std::vector<Vector> gen;
     gen.reserve(n);
-    const Vector axis = exact(in.axis);
+    // Any direction that certifies the cone will do: the rounded rotation of the given axis,
+    // checked exactly below, keeps the chart's arithmetic on leaves.
+    const Vec3 axis_d = rotate(in.axis);
+    const Vector axis(axis_d.x(), axis_d.y(), axis_d.z());
     bool pointed = true;
     for (std::size_t k = 0; k < n; ++k) {
-      gen.push_back(exact(in.heads[k]) - exact(in.tails[k]));
+      gen.push_back(exact_difference(in.heads[k], in.tails[k]));
       if (CGAL::sign(gen.back() * axis) != CGAL::POSITIVE) pointed = false;
     }
     if (!pointed) {
@@ -188,7 +231,7 @@ void SphereArrangement::Impl::add_region(const SphereRegion& in,
     } else {
       // The chart: the plane axis·x = 1 with the basis u = axis × e, v = axis × u (u × v along
       // +axis, so counter-clockwise in (u, v) is counter-clockwise seen from outside).
-      const Vec3 a = rotate(in.axis).cwiseAbs();
+      const Vec3 a = axis_d.cwiseAbs();
       const Vector e = a.x() <= a.y() && a.x() <= a.z()   ? Vector(1, 0, 0)
                        : a.y() <= a.z()                    ? Vector(0, 1, 0)
                                                            : Vector(0, 0, 1);
@@ -228,8 +271,9 @@ void SphereArrangement::Impl::add_region(const SphereRegion& in,
   regions.push_back(std::move(region));
 }
 
-SphereArrangement::SphereArrangement(const std::vector<SphereRegion>& regions)
-    : impl_(std::make_unique<Impl>()) {
+SphereArrangement::SphereArrangement(const std::vector<SphereRegion>& regions) {
+  const std::lock_guard<std::recursive_mutex> lock(cgal_mutex());
+  impl_ = std::make_unique<Impl>();
   std::vector<Traits::Curve_2> curves;
   impl_->regions.reserve(regions.size());
   for (const SphereRegion& r : regions) {
@@ -244,11 +288,15 @@ SphereArrangement::SphereArrangement(const std::vector<SphereRegion>& regions)
   impl_->stats.faces = static_cast<std::int64_t>(impl_->arr.number_of_faces());
 }
 
-SphereArrangement::~SphereArrangement() = default;
+SphereArrangement::~SphereArrangement() {
+  const std::lock_guard<std::recursive_mutex> lock(cgal_mutex());
+  impl_.reset();
+}
 
 const SphereStats& SphereArrangement::stats() const { return impl_->stats; }
 
 bool SphereArrangement::contains(int region, const Vec3& d) const {
+  const std::lock_guard<std::recursive_mutex> lock(cgal_mutex());
   return impl_->contains_exact(region, exact(d));
 }
 
@@ -263,6 +311,7 @@ const void* edge_key(Halfedge h) {
 
 bool SphereArrangement::traverse(
     BlockingGraph& g, const std::function<bool(const SphereCell&, const BlockingGraph&)>& visit) {
+  const std::lock_guard<std::recursive_mutex> lock(cgal_mutex());
   return walk(g, [&](const SphereCell& cell, const void*, const BlockingGraph& dbg) {
     return visit(cell, dbg);
   });
@@ -417,6 +466,7 @@ bool SphereArrangement::walk(BlockingGraph& g, const Visit& visit) {
 
 std::vector<std::vector<int>> SphereArrangement::weights_at(BlockingGraph& g,
                                                             const std::vector<Vec3>& directions) {
+  const std::lock_guard<std::recursive_mutex> lock(cgal_mutex());
   Impl& m = *impl_;
   std::vector<std::vector<int>> out(directions.size());
   auto snapshot = [&] {

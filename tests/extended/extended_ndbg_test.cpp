@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "support/reduced.h"
 #include "support/solids.h"
 
 namespace grasp {
@@ -180,7 +181,9 @@ std::vector<Vec3> test_directions(std::mt19937& rng, int random) {
 TEST(ExtendedNdbg, RandomBoxAssembliesMatchTheRayOracleInEveryCell) {
   std::mt19937 rng(5150);
   int directions = 0;
-  for (int sample = 0; sample < 24; ++sample) {
+  // 24 assemblies in Release (10 224 directions); the sanitizer builds run the first 4.
+  const int samples = test::kReduced ? 4 : 24;
+  for (int sample = 0; sample < samples; ++sample) {
     const int k = 4 + sample % 5, n = 2 + sample % 3;
     const BoxAssembly a = random_boxes(rng, k, n);
     ExtendedNdbg ndbg(n, pieces_of(a), {});
@@ -198,7 +201,7 @@ TEST(ExtendedNdbg, RandomBoxAssembliesMatchTheRayOracleInEveryCell) {
       ++directions;
     }
   }
-  EXPECT_GE(directions, 10000);
+  EXPECT_GE(directions, test::kReduced ? 1000 : 10000);
 }
 
 }  // namespace

@@ -83,6 +83,15 @@ struct ExtendedCell {
   Vec3 inward = Vec3::UnitX();
 };
 
+// A subassembly removable by one translation to infinity (thesis Thms 5.1–5.2).
+struct RemovableSet {
+  PartSet moving;  // translates along `direction`; the other parts stay
+  Vec3 direction = Vec3::UnitZ();
+  bool certified = false;  // `direction` itself checked exactly (separates); else the cell's
+                           // rounded point, off the exact cell by round-off
+  NdbgCellKind cell = NdbgCellKind::face;  // the kind of cell the direction comes from
+};
+
 class ExtendedNdbg {
  public:
   // `pieces`: every piece names its part (0 .. parts − 1); pieces of one part never block each
@@ -112,9 +121,18 @@ class ExtendedNdbg {
   [[nodiscard]] bool separates(const PartSet& moving, const Vec3& d) const;
   // A direction of `cell` (as the traversal gave it) along which `moving` is exactly free, or
   // std::nullopt when none of those tried is (a very narrow face, or an edge or vertex whose
-  // rounded point falls off it).
+  // rounded point falls off it). Tried: the cell's point; for an edge or a vertex, the nearest
+  // directions of small integer coordinates (up to 24), where exact contact directions lie; for
+  // a face, points ever closer to a bounding edge.
   [[nodiscard]] std::optional<Vec3> certified_direction(const ExtendedCell& cell,
                                                         const PartSet& moving) const;
+
+  // Every proper subset S removable by one translation: ALL-SUBASSEMBLIES on the DBG of every
+  // cell (Thm 5.2), each set once, ordered by its parts; the direction of a face where one was
+  // certified, else of the first cell found. `connected`: only S and its complement both
+  // connected by `neighbours` (per part, the parts it is linked with), the filtering of §5.4.
+  [[nodiscard]] std::vector<RemovableSet> removable_sets(
+      const std::vector<PartSet>* neighbours = nullptr);
 
   [[nodiscard]] const ExtendedNdbgStats& stats() const { return stats_; }
 
