@@ -49,6 +49,7 @@ target_link_libraries(grasp_blocking_tests PRIVATE grasp::blocking gmpxx gmp)
 grasp_test(grasp_extended_tests
   extended/extended_ndbg_test.cpp
   extended/extended_voxel_test.cpp
+  extended/extended_examples_test.cpp
 )
 target_link_libraries(grasp_extended_tests PRIVATE grasp::extended)
 grasp_test(grasp_io_tests

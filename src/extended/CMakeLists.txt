@@ -5,9 +5,10 @@ find_library(GRASP_MPFR_LIBRARY mpfr REQUIRED)
 
 add_library(grasp_extended
   extended_ndbg.cpp
+  assembly_pieces.cpp
   sphere_arrangement.cpp
 )
 add_library(grasp::extended ALIAS grasp_extended)
 target_include_directories(grasp_extended PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(grasp_extended PUBLIC grasp::blocking
+target_link_libraries(grasp_extended PUBLIC grasp::blocking grasp::contact
                       PRIVATE grasp_warnings ${GRASP_MPFR_LIBRARY} ${GRASP_GMP_LIBRARY})

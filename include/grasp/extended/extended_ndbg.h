@@ -33,8 +33,10 @@
 
 #include "grasp/blocking/blocking_graph.h"
 #include "grasp/blocking/ndbg.h"
+#include "grasp/contact/connection_graph.h"
 #include "grasp/geom/mesh.h"
 #include "grasp/geom/types.h"
+#include "grasp/model/assembly.h"
 #include "grasp/model/part_set.h"
 
 namespace grasp {
@@ -144,5 +146,22 @@ class ExtendedNdbg {
   std::unique_ptr<detail::SphereArrangement> sphere_;
   ExtendedNdbgStats stats_;
 };
+
+// The extended NDBG of the parts of `node` (part k of the result is node's k-th member, in
+// increasing order) of an assembly with its connection graph: a part whose closed mesh is convex
+// (at most kConvexTestTriangles triangles, every vertex within the tolerance inside every
+// triangle's plane) is one piece, any other its triangles; each piece eroded by half the
+// graph's length tolerance plus the part's mesh deflection (the independent motion checker's
+// rule: docs/extended.md, "Contacts and tolerance"); the translational halves of the real
+// contacts' point-plane constraints between the node's parts as hemispheres. Throws
+// grasp::Error when the pieces would make more than `max_piece_pairs` pairs (the arrangement
+// grows with their square): the message says how many.
+inline constexpr int kConvexTestTriangles = 4096;
+struct AssemblyExtendedOptions {
+  std::int64_t max_piece_pairs = 200000;
+};
+[[nodiscard]] ExtendedNdbg extended_ndbg(const Assembly& assembly, const ConnectionGraph& graph,
+                                         const PartSet& node,
+                                         const AssemblyExtendedOptions& options = {});
 
 }  // namespace grasp
