@@ -12,3 +12,8 @@ add_library(grasp::extended ALIAS grasp_extended)
 target_include_directories(grasp_extended PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(grasp_extended PUBLIC grasp::blocking grasp::contact
                       PRIVATE grasp_warnings ${GRASP_MPFR_LIBRARY} ${GRASP_GMP_LIBRARY})
+# CGAL's arrangement iterators downcast its DCEL records to the arrangement's own classes, which
+# UBSan's vptr check reports inside CGAL: off for this one file (every other check stays).
+if(GRASP_SANITIZE)
+  set_source_files_properties(sphere_arrangement.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()

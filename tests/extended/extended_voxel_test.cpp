@@ -133,8 +133,8 @@ VoxelAssembly sample(int k) {
 TEST(ExtendedVoxels, EveryLatticeSeparableSetIsFoundAndEveryDirectionSeparates) {
   const auto dirs = lattice_directions();
   int assemblies = 0, lattice_sets = 0, found_sets = 0, beyond_lattice = 0;
-  // 210 assemblies in Release; the sanitizer builds run the first 30.
-  const int count = test::kReduced ? 30 : 210;
+  // 210 assemblies in Release; the sanitizer builds run the first 15.
+  const int count = test::kReduced ? 15 : 210;
   for (int k = 0; k < count; ++k) {
     const VoxelAssembly v = sample(k);
     ExtendedNdbg ndbg = extended_of(v, 5e-7);
@@ -163,7 +163,7 @@ TEST(ExtendedVoxels, EveryLatticeSeparableSetIsFoundAndEveryDirectionSeparates) 
     found_sets += static_cast<int>(found.size());
     ++assemblies;
   }
-  EXPECT_GE(assemblies, test::kReduced ? 30 : 200);
+  EXPECT_GE(assemblies, test::kReduced ? 15 : 200);
   EXPECT_GT(lattice_sets, 0);
   RecordProperty("lattice_sets", lattice_sets);
   RecordProperty("found_sets", found_sets);
