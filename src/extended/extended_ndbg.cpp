@@ -265,6 +265,14 @@ std::vector<std::vector<int>> ExtendedNdbg::weights_at(const std::vector<Vec3>& 
   return w;
 }
 
+std::vector<int> ExtendedNdbg::weights_by_membership(const Vec3& d) const {
+  std::vector<int> w(arcs_.size(), 0);
+  for (std::size_t a = 0; a < arcs_.size(); ++a)
+    for (const int r : regions_of_[a])
+      if (sphere_->contains(r, d)) ++w[a];
+  return w;
+}
+
 bool ExtendedNdbg::separates(const PartSet& moving, const Vec3& d) const {
   for (std::size_t a = 0; a < arcs_.size(); ++a) {
     const auto [i, j] = arcs_[a];

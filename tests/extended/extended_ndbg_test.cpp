@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <limits>
+#include <functional>
 #include <random>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -202,6 +204,153 @@ TEST(ExtendedNdbg, RandomBoxAssembliesMatchTheRayOracleInEveryCell) {
     }
   }
   EXPECT_GE(directions, test::kReduced ? 1000 : 10000);
+}
+
+
+// ---------------------------------------------------------------------------------------------
+// Two tight parts: the set of separating directions, cell by cell, against the region derived by
+// hand. Contacts are exact (pieces eroded by 1e-7, contact constraints as hemispheres).
+
+std::vector<ConvexPiece> eroded_boxes(const std::vector<std::tuple<int, Vec3, Vec3>>& boxes,
+                                      const Eigen::Matrix3d& r = Eigen::Matrix3d::Identity()) {
+  std::vector<ConvexPiece> out;
+  for (const auto& [part, lo, hi] : boxes) {
+    TriangleMesh m = make_box("b", lo, hi).mesh;
+    for (Vec3& v : m.vertices) v = r * v;
+    for (ConvexPiece& p : erode(convex_piece(part, m), 1e-7)) out.push_back(std::move(p));
+  }
+  return out;
+}
+
+// Calls `check(free, d, cell)` for every cell: whether part 0 translates away from part 1 there,
+// and a witness direction d of the cell. A face's rounded point may fall outside a narrow face:
+// its witness is the first of the points ever closer to its bounding edge where every arc weight
+// by direct region membership equals the walk's (the cell's DBG, not only its freedom).
+void for_each_cell_of_part0(ExtendedNdbg& ndbg,
+                            const std::function<void(bool, const Vec3&, const ExtendedCell&)>& check) {
+  ndbg.traverse([&](const ExtendedCell& cell, const BlockingGraph& g) {
+    std::vector<int> walk(static_cast<std::size_t>(g.arc_ids()));
+    for (int a = 0; a < g.arc_ids(); ++a) walk[static_cast<std::size_t>(a)] = g.weight(a);
+    Vec3 witness = cell.direction;
+    if (cell.kind == NdbgCellKind::face && ndbg.weights_by_membership(witness) != walk) {
+      bool found = false;
+      for (double eps = 1e-2; eps >= 1e-14 && !found; eps *= 0.5) {
+        witness = (cell.edge_point + eps * cell.inward).normalized();
+        found = ndbg.weights_by_membership(witness) == walk;
+      }
+      EXPECT_TRUE(found) << "no witness for the face at " << cell.edge_point.transpose();
+    }
+    const int id = ndbg.arc_id(0, 1);
+    check(id < 0 || g.weight(id) == 0, witness, cell);
+    return true;
+  });
+}
+
+TEST(ExtendedNdbg, ABoxInAnLShapedNotchLeavesThroughAClosedQuarterSphere) {
+  // Part 1: a floor [−2, 4] × [−2, 4] × [−1, 0] and a wall [−1, 0] × [−2, 4] × [0, 3]; part 0 the
+  // unit box [0, 1]³ in their corner, touching both. By hand: free exactly where d_x ≥ 0 and
+  // d_z ≥ 0 (the floor and the wall are half-spaces for it; nothing else is in the way), so the
+  // free cells are the open quarter sphere, its two bounding half circles and their endpoints ±y.
+  const std::vector<ConvexPiece> pieces = eroded_boxes({{0, {0, 0, 0}, {1, 1, 1}},
+                                                        {1, {-2, -2, -1}, {4, 4, 0}},
+                                                        {1, {-1, -2, 0}, {0, 4, 3}}});
+  const std::vector<DirectionalConstraint> contacts = {{0, 1, {0, 0, 1}}, {1, 0, {0, 0, -1}},
+                                                       {0, 1, {1, 0, 0}}, {1, 0, {-1, 0, 0}}};
+  ExtendedNdbg ndbg(2, pieces, contacts);
+  int free_faces = 0, free_edges = 0, free_vertices = 0;
+  for_each_cell_of_part0(ndbg, [&](bool free, const Vec3& d, const ExtendedCell& cell) {
+    const double x = std::abs(d.x()) < 1e-12 ? 0.0 : d.x(), z = std::abs(d.z()) < 1e-12 ? 0.0 : d.z();
+    EXPECT_EQ(free, x >= 0 && z >= 0) << "cell " << static_cast<int>(cell.kind) << " at " << d.transpose();
+    if (free) (cell.kind == NdbgCellKind::face ? free_faces : cell.kind == NdbgCellKind::edge ? free_edges : free_vertices) += 1;
+  });
+  EXPECT_GE(free_faces, 1);
+  EXPECT_GE(free_edges, 2);
+  EXPECT_GE(free_vertices, 2);
+  EXPECT_TRUE(ndbg.separates(PartSet::of(2, {0}), {0, 1, 0}));   // along both faces
+  EXPECT_TRUE(ndbg.separates(PartSet::of(2, {0}), {1, 0, 1}));
+  EXPECT_FALSE(ndbg.separates(PartSet::of(2, {0}), {1, 0, -1e-9}));
+}
+
+TEST(ExtendedNdbg, ATightSquarePegInASlantedBlindHoleLeavesAlongItsAxisOnly) {
+  // Part 1: a block around a square blind hole along z — bottom [−2, 3]² × [−2, 0], walls
+  // [−2, 0] × [−2, 3] × [0, 3], [1, 3] × …, [0, 1] × [−2, 0] × …, [0, 1] × [1, 3] × …; part 0 the
+  // peg [0, 1]² × [0, 4], touching the bottom and all four walls; everything turned by a rotation
+  // R. By hand: the contacts leave only d ∥ R z with d·R z ≥ 0, and along +R z the peg is free:
+  // one free cell, a vertex at R z.
+  const Eigen::Matrix3d r =
+      Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  const std::vector<ConvexPiece> pieces = eroded_boxes({{0, {0, 0, 0}, {1, 1, 4}},
+                                                        {1, {-2, -2, -2}, {3, 3, 0}},
+                                                        {1, {-2, -2, 0}, {0, 3, 3}},
+                                                        {1, {1, -2, 0}, {3, 3, 3}},
+                                                        {1, {0, -2, 0}, {1, 0, 3}},
+                                                        {1, {0, 1, 0}, {1, 3, 3}}}, r);
+  std::vector<DirectionalConstraint> contacts;
+  for (const Vec3& n : {Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0)}) {
+    contacts.push_back({0, 1, r * n});  // the still block's outward normal at the contact
+    contacts.push_back({1, 0, -(r * n)});
+  }
+  ExtendedNdbg ndbg(2, pieces, contacts);
+  std::vector<ExtendedCell> free_cells;
+  for_each_cell_of_part0(ndbg, [&](bool free, const Vec3&, const ExtendedCell& cell) {
+    if (free) free_cells.push_back(cell);
+  });
+  ASSERT_EQ(free_cells.size(), 1U);
+  EXPECT_EQ(free_cells[0].kind, NdbgCellKind::vertex);
+  EXPECT_LT((free_cells[0].direction - r * Vec3::UnitZ()).norm(), 1e-12);
+}
+
+
+// A prism along x over [x0, x1] on a convex polygon of (y, z) points.
+ConvexPiece prism_piece(int part, double x0, double x1, const std::vector<Vec2>& yz, double erosion) {
+  TriangleMesh m;
+  const int k = static_cast<int>(yz.size());
+  for (const double x : {x0, x1})
+    for (const Vec2& p : yz) m.vertices.emplace_back(x, p.x(), p.y());
+  for (int i = 1; i + 1 < k; ++i) {
+    m.triangles.push_back({0, i, i + 1});
+    m.triangles.push_back({k, k + i + 1, k + i});
+  }
+  for (int i = 0; i < k; ++i) {
+    const int j = (i + 1) % k;
+    m.triangles.push_back({i, j, k + j});
+    m.triangles.push_back({i, k + j, k + i});
+  }
+  return erode(convex_piece(part, m), erosion).at(0);
+}
+
+TEST(ExtendedNdbg, ADovetailSliderLeavesAlongItsGrooveOnly) {
+  // Part 1: a base [−4, 4] × [−3, 3] × [−1, 0] and two rails whose inner faces lean over the
+  // slot, from y = ∓1.5 at z = 0 to y = ∓1 at z = 1; part 0 the slider [−1, 1] along x between
+  // them, touching the base and both leaning faces. By hand: the leaning faces' normals
+  // (0, ±1, −1/2) and the base's (0, 0, 1) leave d_z = d_y = 0; the groove is open at both ends:
+  // the free cells are exactly the two vertices ±x.
+  const double e = 1e-7;
+  std::vector<ConvexPiece> pieces = {
+      prism_piece(0, -1, 1, {{-1.5, 0}, {1.5, 0}, {1, 1}, {-1, 1}}, e),
+      prism_piece(1, -4, 4, {{-3, -1}, {3, -1}, {3, 0}, {-3, 0}}, e),
+      prism_piece(1, -4, 4, {{-3, 0}, {-1.5, 0}, {-1, 1}, {-3, 1}}, e),
+      prism_piece(1, -4, 4, {{1.5, 0}, {3, 0}, {3, 1}, {1, 1}}, e)};
+  std::vector<DirectionalConstraint> contacts;
+  for (const Vec3& n : {Vec3(0, 0, 1), Vec3(0, 1, -0.5), Vec3(0, -1, -0.5)}) {
+    contacts.push_back({0, 1, n});
+    contacts.push_back({1, 0, -n});
+  }
+  ExtendedNdbg ndbg(2, pieces, contacts);
+  std::vector<Vec3> free_vertices;
+  int free_other = 0;
+  for_each_cell_of_part0(ndbg, [&](bool free, const Vec3& d, const ExtendedCell& cell) {
+    if (!free) return;
+    if (cell.kind == NdbgCellKind::vertex)
+      free_vertices.push_back(d);
+    else
+      ++free_other;
+  });
+  EXPECT_EQ(free_other, 0);
+  ASSERT_EQ(free_vertices.size(), 2U);
+  std::sort(free_vertices.begin(), free_vertices.end(), [](const Vec3& a, const Vec3& b) { return a.x() < b.x(); });
+  EXPECT_LT((free_vertices[0] - Vec3(-1, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((free_vertices[1] - Vec3(1, 0, 0)).norm(), 1e-12);
 }
 
 }  // namespace

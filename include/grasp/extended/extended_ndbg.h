@@ -118,6 +118,10 @@ class ExtendedNdbg {
   // For each direction, the weights of arcs() in the cell holding it, as the walk computes them.
   [[nodiscard]] std::vector<std::vector<int>> weights_at(const std::vector<Vec3>& directions);
 
+  // The weights of arcs() at d by testing d against every region, exactly: O(regions), no
+  // arrangement (the walk's oracle, and a witness test for a cell's rounded point).
+  [[nodiscard]] std::vector<int> weights_by_membership(const Vec3& d) const;
+
   // Exactly: whether translating `moving` along d (the double vector as given) collides with no
   // part outside it — no region of an arc from `moving` to the rest holds d.
   [[nodiscard]] bool separates(const PartSet& moving, const Vec3& d) const;
