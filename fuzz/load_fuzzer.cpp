@@ -5,14 +5,16 @@
 //
 // Our own readers (OBJ, .grasp.json without third-party solids) run in process, coverage-guided.
 // For the formats the CLI isolates (isolated_reader_name), the reader runs in a worker process
-// forked once and kept while it survives — the CLI's child forks per load, which costs a fork of
+// started once and kept while it survives — the CLI's child forks per load, which costs a fork of
 // this sanitized process and the reader's initialisation every time (about 30 ms, 33 inputs per
 // second on a 65-byte file). The worker loads each input with isolation off, as the CLI's child
 // does, and sends back the serialised result or the error, which this process deserialises (the
 // parent's side of isolation, on real readers' output). A worker that crashes, or runs longer
 // than the CLI child's limit here (4 s, under -timeout=5), is what isolation contains: it is
 // counted, the input kept in ./contained/ for triage (what a precheck could refuse first), and a
-// new worker forked.
+// new worker started. The worker is its own program (this file built with GRASP_FUZZ_WORKER,
+// grasp_fuzz_worker_<format>, next to the fuzzer), not a fork of the fuzzer: a forked libFuzzer
+// would write its crash and out-of-memory artifacts — of a stale input — for the worker's deaths.
 //
 // Built once per format with GRASP_FUZZ_SUFFIX (".ply", ".grasp.json", ...) by fuzz/CMakeLists.txt.
 #include <fcntl.h>
@@ -88,7 +90,7 @@ void reply(int fd, char type, const std::string& payload) {
   if (!write_all(fd, head, sizeof head) || !write_all(fd, payload.data(), payload.size())) _exit(3);
 }
 
-[[noreturn]] void worker_loop(int requests, int replies) {
+[[noreturn, maybe_unused]] void worker_loop(int requests, int replies, const std::filesystem::path& input) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
   const rlimit no_core{0, 0};
@@ -106,7 +108,7 @@ void reply(int fd, char type, const std::string& payload) {
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) _exit(0);
     try {
-      reply(replies, 'R', grasp::detail::serialise(grasp::load_assembly(input_path(), options)));
+      reply(replies, 'R', grasp::detail::serialise(grasp::load_assembly(input, options)));
     } catch (const grasp::Error& e) {
       reply(replies, 'E', e.what());
     } catch (const std::bad_alloc&) {
@@ -181,13 +183,28 @@ class Worker {
   void start() {
     int req[2], rep[2];
     if (::pipe2(req, O_CLOEXEC) != 0 || ::pipe2(rep, O_CLOEXEC) != 0) std::abort();
+    // The worker program sits next to this one.
+    static const std::string worker = [] {
+      std::error_code ec;
+      const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+      std::string name = "grasp_fuzz_worker_";
+      for (const char c : std::string(GRASP_FUZZ_SUFFIX).substr(1)) name += c == '.' ? '_' : c;
+      return (self.parent_path() / name).string();
+    }();
+    const std::string input = input_path().string();
     std::fflush(nullptr);
     pid_ = ::fork();
     if (pid_ < 0) std::abort();
     if (pid_ == 0) {
-      ::close(req[1]);
-      ::close(rep[0]);
-      worker_loop(req[0], rep[1]);
+      // Requests on fd 3, replies on fd 4: moved out of the way first (either may be 3 or 4
+      // already), then placed, without close-on-exec.
+      const int in = ::fcntl(req[0], F_DUPFD, 10), out = ::fcntl(rep[1], F_DUPFD, 10);
+      if (in < 0 || out < 0 || ::dup2(in, 3) < 0 || ::dup2(out, 4) < 0) _exit(3);
+      ::fcntl(3, F_SETFD, 0);
+      ::fcntl(4, F_SETFD, 0);
+      char* argv[] = {const_cast<char*>(worker.c_str()), const_cast<char*>(input.c_str()), nullptr};
+      ::execv(worker.c_str(), argv);
+      _exit(3);
     }
     ::close(req[0]);
     ::close(rep[1]);
@@ -212,7 +229,7 @@ class Worker {
 
 // Keeps an input the worker did not survive, under ./contained/ (the working directory
 // scripts/fuzz and the tests give the fuzzer is its findings directory).
-void keep_contained(const std::uint8_t* data, std::size_t size) {
+[[maybe_unused]] void keep_contained(const std::uint8_t* data, std::size_t size) {
   static int kept = 0;
   if (kept >= 100) return;  // enough for triage
   std::error_code ec;
@@ -225,6 +242,15 @@ void keep_contained(const std::uint8_t* data, std::size_t size) {
 }
 
 }  // namespace
+
+#ifdef GRASP_FUZZ_WORKER
+
+int main(int argc, char** argv) {
+  if (argc != 2) return 2;
+  worker_loop(3, 4, argv[1]);
+}
+
+#else
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   {
@@ -245,3 +271,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   return 0;
 }
+
+#endif  // GRASP_FUZZ_WORKER

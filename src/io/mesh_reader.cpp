@@ -450,7 +450,14 @@ std::vector<RawPart> read_with_assimp(const fs::path& path) {
     head.resize(static_cast<std::size_t>(in.gcount()));
     std::error_code ec;
     const std::uintmax_t size = fs::file_size(path, ec);
-    if (ext == ".ply") check_ply_header(head, ec ? head.size() : size, file);
+    if (ext == ".ply") {
+      check_ply_header(head, ec ? head.size() : size, file);
+      if (head.find("format ascii") != std::string::npos) {
+        std::ifstream whole(path, std::ios::binary);
+        const std::string text((std::istreambuf_iterator<char>(whole)), std::istreambuf_iterator<char>());
+        check_ply_ascii_body(text, file);
+      }
+    }
     if (ext == ".glb") check_glb_header(head, ec ? head.size() : size, file);
   }
   Assimp::Importer importer;

@@ -23,6 +23,13 @@ void check_brep_text(std::string_view text, const std::string& file);
 // property. Throws grasp::Error(file, ...) naming the line.
 void check_ply_header(std::string_view start, std::uintmax_t file_size, const std::string& file);
 
+// An ASCII PLY file's body against its header (`text` the whole file): every element's values
+// present, and every list's length a count that the bytes after it can hold — Assimp's reader
+// spent minutes on a 315-byte file whose face list claimed 42222…2 entries (kept in
+// tests/data/damaged/). Returns false for a binary file (nothing checked); throws
+// grasp::Error(file, ...) naming the line otherwise.
+bool check_ply_ascii_body(std::string_view text, const std::string& file);
+
 // A GLB file's header and chunk lengths, checked before Assimp reads the file: Assimp allocates
 // what a chunk's length claims (a 628-byte file claiming a 3 GB JSON chunk took 3 GB and 32 s).
 // `start` is the file's first bytes (at least 20), `file_size` its size. Every length must lie
