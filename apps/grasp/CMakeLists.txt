@@ -8,7 +8,8 @@ add_executable(grasp
   plan.cpp
   render.cpp
   sequences.cpp
+  directions.cpp
 )
 target_compile_definitions(grasp PRIVATE GRASP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(grasp PRIVATE grasp::core grasp::report_html grasp::render CLI11::CLI11
+target_link_libraries(grasp PRIVATE grasp::core grasp::extended grasp::report_html grasp::render CLI11::CLI11
                       grasp_warnings nlohmann_json::nlohmann_json)

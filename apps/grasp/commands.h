@@ -136,13 +136,24 @@ struct SequencesArgs {
   bool quiet = false;
 };
 
+// `grasp directions`: the directions along which some parts leave others (thesis ch. 5).
+struct DirectionsArgs {
+  InputArgs input;
+  std::string moving;                // names, comma-separated
+  std::optional<std::string> still;  // unset: every other part
+  std::optional<std::string> json;
+  ContactArgs contact;
+};
+
 void add_info_command(CLI::App& app, InfoArgs& args);
+void add_directions_command(CLI::App& app, DirectionsArgs& args);
 void add_contacts_command(CLI::App& app, ContactsArgs& args);
 void add_plan_command(CLI::App& app, PlanArgs& args);
 void add_render_command(CLI::App& app, RenderArgs& args);
 void add_sequences_command(CLI::App& app, SequencesArgs& args);
 
 [[nodiscard]] int run_info(const InfoArgs& args, const Console& console);
+[[nodiscard]] int run_directions(const DirectionsArgs& args, const Console& console);
 [[nodiscard]] int run_contacts(const ContactsArgs& args, const Console& console);
 [[nodiscard]] int run_plan(const PlanArgs& args, const Console& console);
 [[nodiscard]] int run_render(const RenderArgs& args, const Console& console);

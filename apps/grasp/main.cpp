@@ -64,6 +64,8 @@ int run(int argc, char** argv) {
   grasp::cli::add_render_command(app, render);
   grasp::cli::SequencesArgs sequences;
   grasp::cli::add_sequences_command(app, sequences);
+  grasp::cli::DirectionsArgs directions;
+  grasp::cli::add_directions_command(app, directions);
 
   try {
     app.parse(argc, argv);
@@ -90,12 +92,13 @@ int run(int argc, char** argv) {
   std::string command_line = "grasp";
   for (int i = 1; i < argc; ++i) command_line += std::string(" ") + argv[i];
   info.input.command_line = contacts.input.command_line = plan.input.command_line =
-      render.plan.input.command_line = command_line;
+      render.plan.input.command_line = directions.input.command_line = command_line;
   try {
     if (cmd == "info") grasp::cli::apply_run_limits(info.input);
     if (cmd == "contacts") grasp::cli::apply_run_limits(contacts.input);
     if (cmd == "plan") grasp::cli::apply_run_limits(plan.input);
     if (cmd == "render") grasp::cli::apply_run_limits(render.plan.input);
+    if (cmd == "directions") grasp::cli::apply_run_limits(directions.input);
     if (cmd == "info") {
       const grasp::cli::Console console(info.input.quiet);
       return grasp::cli::run_info(info, console);
@@ -111,6 +114,10 @@ int run(int argc, char** argv) {
     if (cmd == "sequences") {
       const grasp::cli::Console console(sequences.quiet);
       return grasp::cli::run_sequences(sequences, console);
+    }
+    if (cmd == "directions") {
+      const grasp::cli::Console console(directions.input.quiet);
+      return grasp::cli::run_directions(directions, console);
     }
     if (cmd == "render") {
       const grasp::cli::Console console(render.plan.input.quiet);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <unordered_map>
 #include <optional>
 
 #include "extended/detail/sphere_arrangement.h"
@@ -242,8 +243,9 @@ int ExtendedNdbg::arc_id(int i, int j) const {
 }
 
 bool ExtendedNdbg::traverse(
-    const std::function<bool(const ExtendedCell&, const BlockingGraph&)>& visit) {
+    const std::function<bool(const ExtendedCell&, const BlockingGraph&)>& visit, bool boundaries) {
   BlockingGraph g(parts_, arcs_);
+  sphere_->set_boundaries(boundaries);
   const bool done = sphere_->traverse(g, [&](const detail::SphereCell& c, const BlockingGraph& dbg) {
     ExtendedCell cell;
     cell.kind = c.kind == detail::SphereCellKind::vertex ? NdbgCellKind::vertex
@@ -252,6 +254,15 @@ bool ExtendedNdbg::traverse(
     cell.direction = c.direction;
     cell.edge_point = c.edge_point;
     cell.inward = c.inward;
+    cell.from = c.from;
+    cell.to = c.to;
+    cell.normal = c.normal;
+    cell.boundary = c.boundary;
+    cell.id = c.id;
+    cell.left = c.left;
+    cell.right = c.right;
+    cell.from_id = c.from_id;
+    cell.to_id = c.to_id;
     return visit(cell, dbg);
   });
   stats_.crossings = sphere_->stats().crossings;
@@ -301,6 +312,153 @@ std::optional<Vec3> ExtendedNdbg::certified_direction(const ExtendedCell& cell,
     if (separates(moving, d)) return d;
   }
   return std::nullopt;
+}
+
+std::vector<ExtendedCell> ExtendedNdbg::separating_cells(const PartSet& moving) {
+  std::vector<int> leaving;  // the arcs from `moving` to the others
+  for (std::size_t a = 0; a < arcs_.size(); ++a)
+    if (moving.contains(arcs_[a].first) && !moving.contains(arcs_[a].second))
+      leaving.push_back(static_cast<int>(a));
+  std::vector<ExtendedCell> out;
+  traverse(
+      [&](const ExtendedCell& cell, const BlockingGraph& g) {
+        for (const int a : leaving)
+          if (g.present(a)) return true;
+        out.push_back(cell);
+        return true;
+      },
+      true);
+  return out;
+}
+
+std::vector<SeparatingRegion> ExtendedNdbg::separating_regions(const PartSet& moving) {
+  std::vector<int> leaving;
+  for (std::size_t a = 0; a < arcs_.size(); ++a)
+    if (moving.contains(arcs_[a].first) && !moving.contains(arcs_[a].second))
+      leaving.push_back(static_cast<int>(a));
+  // Every cell's freedom, the free ones kept; edges keep their incidences.
+  std::unordered_map<std::uintptr_t, bool> free_of;
+  std::vector<ExtendedCell> cells;
+  traverse([&](const ExtendedCell& cell, const BlockingGraph& g) {
+    bool free = true;
+    for (const int a : leaving)
+      if (g.present(a)) {
+        free = false;
+        break;
+      }
+    free_of[cell.id] = free;
+    if (free || cell.kind == NdbgCellKind::edge) cells.push_back(cell);
+    return true;
+  });
+  // Union-find over the free cells.
+  std::unordered_map<std::uintptr_t, std::uintptr_t> parent;
+  std::function<std::uintptr_t(std::uintptr_t)> find = [&](std::uintptr_t x) {
+    std::uintptr_t r = x;
+    while (parent[r] != r) r = parent[r];
+    while (parent[x] != r) {
+      const std::uintptr_t next = parent[x];
+      parent[x] = r;
+      x = next;
+    }
+    return r;
+  };
+  auto unite = [&](std::uintptr_t a, std::uintptr_t b) { parent[find(a)] = find(b); };
+  for (const ExtendedCell& c : cells)
+    if (free_of[c.id]) parent.emplace(c.id, c.id);
+  for (const ExtendedCell& c : cells) {
+    if (c.kind != NdbgCellKind::edge || !free_of[c.id]) continue;
+    for (const std::uintptr_t other : {c.left, c.right, c.from_id, c.to_id})
+      if (free_of.count(other) && free_of[other]) unite(c.id, other);
+  }
+  std::map<std::uintptr_t, std::size_t> index;
+  std::vector<SeparatingRegion> out;
+  std::vector<const ExtendedCell*> best;  // per region, the cell its direction comes from
+  for (const ExtendedCell& c : cells) {
+    if (!free_of[c.id]) continue;
+    const std::uintptr_t root = find(c.id);
+    auto [it, fresh] = index.try_emplace(root, out.size());
+    if (fresh) {
+      out.emplace_back();
+      out.back().dimension = 0;
+      best.push_back(&c);
+    }
+    SeparatingRegion& r = out[it->second];
+    const int dim = c.kind == NdbgCellKind::face ? 2 : c.kind == NdbgCellKind::edge ? 1 : 0;
+    (dim == 2 ? r.faces : dim == 1 ? r.edges : r.vertices) += 1;
+    if (dim > r.dimension) {
+      r.dimension = dim;
+      best[it->second] = &c;
+    }
+  }
+  // Boundary arcs: edges between a free face and a blocked one.
+  for (const ExtendedCell& c : cells) {
+    if (c.kind != NdbgCellKind::edge) continue;
+    const bool l = free_of.count(c.left) && free_of[c.left];
+    const bool r = free_of.count(c.right) && free_of[c.right];
+    if (l == r) continue;
+    const std::uintptr_t face = l ? c.left : c.right;
+    SeparatingRegion& region = out[index[find(face)]];
+    // Oriented with the region on the left.
+    region.boundary.push_back({l ? c.from : c.to, l ? c.to : c.from, l ? c.normal : Vec3(-c.normal),
+                               free_of[c.id]});
+  }
+  // A region's direction: the first of the lattice directions with coordinates in {−1, 0, 1}
+  // (the axes first) that lies in it, else one from the cell of its highest dimension.
+  std::vector<Vec3> nice = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z)
+        if (std::abs(x) + std::abs(y) + std::abs(z) >= 2) nice.emplace_back(x, y, z);
+  std::vector<char> chosen(out.size(), 0);
+  // Whether the directions around d (turned by 1e-6 four ways) are free too: d inside the
+  // region rather than on its boundary, the better example (the check of d itself is exact).
+  auto inside = [&](const Vec3& d) {
+    const Vec3 u = d.unitOrthogonal(), v = d.normalized().cross(u);
+    for (const Vec3& t : {u, Vec3(-u), v, Vec3(-v)})
+      if (!separates(moving, (d.normalized() + 1e-6 * t).normalized())) return false;
+    return true;
+  };
+  if (out.size() == 1) {
+    // One region holds every free direction: the first free candidate inside it, else on its
+    // boundary.
+    for (int pass = 0; pass < 2 && !chosen[0]; ++pass)
+      for (const Vec3& d : nice)
+        if (separates(moving, d) && (pass == 1 || inside(d))) {
+          out[0].direction = d.normalized();
+          out[0].checked = true;
+          chosen[0] = 1;
+          break;
+        }
+  } else if (out.size() > 1) {
+    // Several: which one holds a candidate takes a point location (O(arrangement) each).
+    const auto where = sphere_->locate_cells(nice);
+    for (int dim = 2; dim >= 0; --dim) {
+      for (std::size_t q = 0; q < nice.size(); ++q) {
+        const detail::SphereCellKind kind = where[q].first;
+        if ((dim == 2) != (kind == detail::SphereCellKind::face) ||
+            (dim == 1) != (kind == detail::SphereCellKind::edge))
+          continue;
+        const std::uintptr_t id = where[q].second;
+        if (!free_of.count(id) || !free_of[id]) continue;
+        const std::size_t k = index[find(id)];
+        if (chosen[k] || !separates(moving, nice[q])) continue;
+        out[k].direction = nice[q].normalized();
+        out[k].checked = true;
+        chosen[k] = 1;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (chosen[k]) continue;
+    const std::optional<Vec3> d = certified_direction(*best[k], moving);
+    out[k].direction = d ? *d : best[k]->direction;
+    out[k].checked = d.has_value();
+  }
+  std::stable_sort(out.begin(), out.end(), [](const SeparatingRegion& a, const SeparatingRegion& b) {
+    if (a.dimension != b.dimension) return a.dimension > b.dimension;
+    return a.faces + a.edges + a.vertices > b.faces + b.edges + b.vertices;
+  });
+  return out;
 }
 
 std::vector<RemovableSet> ExtendedNdbg::removable_sets(const std::vector<PartSet>* neighbours) {

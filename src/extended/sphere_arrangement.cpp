@@ -366,6 +366,14 @@ bool SphereArrangement::walk(BlockingGraph& g, const Visit& visit) {
     SphereCell edge;
     edge.kind = SphereCellKind::edge;
     edge.direction = unit_double(p);
+    edge.from = unit_double(h->source()->point().vector());
+    edge.to = unit_double(h->target()->point().vector());
+    edge.normal = unit_double(left);
+    edge.id = reinterpret_cast<std::uintptr_t>(edge_key(h));
+    edge.left = reinterpret_cast<std::uintptr_t>(&*h->face());
+    edge.right = reinterpret_cast<std::uintptr_t>(&*h->twin()->face());
+    edge.from_id = reinterpret_cast<std::uintptr_t>(&*h->source());
+    edge.to_id = reinterpret_cast<std::uintptr_t>(&*h->target());
     bool go_on = visit(edge, edge_key(h), g);
     // The vertices: the regions whose boundary passes through v and that hold the edge are not
     // there (open regions); the others hold v exactly when they hold the edge.
@@ -389,6 +397,7 @@ bool SphereArrangement::walk(BlockingGraph& g, const Visit& visit) {
       for (const int arc : removed) g.add(arc, -1);
       SphereCell vertex;
       vertex.kind = SphereCellKind::vertex;
+      vertex.id = reinterpret_cast<std::uintptr_t>(&*v);
       vertex.direction = unit_double(v->point().vector());
       go_on = visit(vertex, &*v, g);
       for (const int arc : removed) g.add(arc, +1);
@@ -413,9 +422,22 @@ bool SphereArrangement::walk(BlockingGraph& g, const Visit& visit) {
     by->face()->set_data(1);
     SphereCell face;
     face.kind = SphereCellKind::face;
+    face.id = reinterpret_cast<std::uintptr_t>(&*by->face());
     face.edge_point = unit_double(Impl::inner_point(by));
     face.inward = unit_double(Impl::left_normal(by));
     face.direction = (face.edge_point + 1e-3 * face.inward).normalized();
+    if (boundaries_) {
+      const Face f = by->face();
+      auto add_ccb = [&](Arrangement::Ccb_halfedge_circulator c) {
+        std::vector<Vec3> cycle;
+        const auto first = c;
+        do cycle.push_back(unit_double(c->source()->point().vector()));
+        while (++c != first);
+        face.boundary.push_back(std::move(cycle));
+      };
+      for (auto ccb = f->outer_ccbs_begin(); ccb != f->outer_ccbs_end(); ++ccb) add_ccb(*ccb);
+      for (auto ccb = f->inner_ccbs_begin(); ccb != f->inner_ccbs_end(); ++ccb) add_ccb(*ccb);
+    }
     return visit(face, &*by->face(), g);
   };
 
@@ -464,6 +486,39 @@ bool SphereArrangement::walk(BlockingGraph& g, const Visit& visit) {
   return go_on;
 }
 
+std::vector<std::pair<SphereCellKind, std::uintptr_t>> SphereArrangement::locate_cells(
+    const std::vector<Vec3>& directions) {
+  const std::lock_guard<std::recursive_mutex> lock(cgal_mutex());
+  Impl& m = *impl_;
+  std::vector<std::pair<SphereCellKind, std::uintptr_t>> out;
+  out.reserve(directions.size());
+  if (m.arr.number_of_edges() == 0) {
+    out.assign(directions.size(), {SphereCellKind::face, 0});
+    return out;
+  }
+  auto ctr_point = m.traits.construct_point_2_object();
+  // Naive point location, O(arrangement) per query: CGAL 5.5's batched point location on the
+  // sphere crashed on a query at a pole and, in the rotated frame, returned wrong faces
+  // (RandomBoxAssembliesMatchTheRayOracleInEveryCell fails with it).
+  CGAL::Arr_naive_point_location<Arrangement> pl(m.arr);
+  for (const Vec3& d : directions) {
+    if (!(d.norm() > 0)) throw Error("extended NDBG: a zero direction");
+    const auto where = pl.locate(ctr_point(K::Direction_3(exact(d))));
+    if (const auto* f = boost::get<Arrangement::Face_const_handle>(&where)) {
+      out.emplace_back(SphereCellKind::face, reinterpret_cast<std::uintptr_t>(&**f));
+    } else if (const auto* e = boost::get<Arrangement::Halfedge_const_handle>(&where)) {
+      const void* a = &**e;
+      const void* b = &*(*e)->twin();
+      out.emplace_back(SphereCellKind::edge, reinterpret_cast<std::uintptr_t>(std::min(a, b)));
+    } else if (const auto* v = boost::get<Arrangement::Vertex_const_handle>(&where)) {
+      out.emplace_back(SphereCellKind::vertex, reinterpret_cast<std::uintptr_t>(&**v));
+    } else {
+      throw Error("extended NDBG: point location returned no cell");
+    }
+  }
+  return out;
+}
+
 std::vector<std::vector<int>> SphereArrangement::weights_at(BlockingGraph& g,
                                                             const std::vector<Vec3>& directions) {
   const std::lock_guard<std::recursive_mutex> lock(cgal_mutex());
@@ -481,63 +536,14 @@ std::vector<std::vector<int>> SphereArrangement::weights_at(BlockingGraph& g,
     });
     return out;
   }
-  // Which cell holds each direction: a map from the cell's handle to the query indices.
-  auto ctr_point = m.traits.construct_point_2_object();
-  std::vector<Geo::Point_2> points;
-  points.reserve(directions.size());
-  for (const Vec3& d : directions) {
-    if (!(d.norm() > 0)) throw Error("extended NDBG: a zero direction");
-    points.push_back(ctr_point(K::Direction_3(exact(d))));
-  }
-  using Result = CGAL::Arr_point_location_result<Arrangement>::Type;
-  std::vector<std::pair<Geo::Point_2, Result>> located;
-  // Naive point location, O(arrangement) per query: CGAL 5.5's batched point location on the
-  // sphere crashed on a query at a pole and, in the rotated frame, returned wrong faces
-  // (RandomBoxAssembliesMatchTheRayOracleInEveryCell fails with it).
-  CGAL::Arr_naive_point_location<Arrangement> pl(m.arr);
-  for (const Geo::Point_2& p : points) located.emplace_back(p, pl.locate(p));
-  // The located points come back in another order, as new points: match each to the queries
-  // equal to it, candidates found by their rounded unit vectors, equality decided exactly.
-  auto unit = [](const Geo::Point_2& p) {
-    Vec3 v(CGAL::to_double(p.dx()), CGAL::to_double(p.dy()), CGAL::to_double(p.dz()));
-    return Vec3(v / v.norm());
-  };
-  std::vector<std::pair<double, std::size_t>> by_x;
-  by_x.reserve(points.size());
-  for (std::size_t q = 0; q < points.size(); ++q) by_x.emplace_back(unit(points[q]).x(), q);
-  std::sort(by_x.begin(), by_x.end());
-  std::vector<char> matched(points.size(), 0);
-  auto equal_queries = [&](const Geo::Point_2& p) {
-    std::vector<std::size_t> out_q;
-    const Vec3 u = unit(p);
-    auto it = std::lower_bound(by_x.begin(), by_x.end(), std::make_pair(u.x() - 1e-9, std::size_t{0}));
-    for (; it != by_x.end() && it->first <= u.x() + 1e-9; ++it) {
-      const std::size_t q = it->second;
-      if (matched[q]) continue;
-      if (static_cast<const K::Direction_3&>(points[q]) == static_cast<const K::Direction_3&>(p)) {
-        matched[q] = 1;
-        out_q.push_back(q);
-      }
-    }
-    return out_q;
-  };
+  // Which cell holds each direction: a map from the cell's identity to the query indices.
   std::unordered_map<const void*, std::vector<std::size_t>> at_face, at_edge, at_vertex;
-  for (const auto& [p, where] : located) {
-    const std::vector<std::size_t> same = equal_queries(p);
-    std::vector<std::size_t>* cell = nullptr;
-    if (const auto* f = boost::get<Arrangement::Face_const_handle>(&where)) {
-      cell = &at_face[&**f];
-    } else if (const auto* e = boost::get<Arrangement::Halfedge_const_handle>(&where)) {
-      // One key per edge: the halfedge of the pair with the lower address.
-      const void* a = &**e;
-      const void* b = &*(*e)->twin();
-      cell = &at_edge[std::min(a, b)];
-    } else if (const auto* v = boost::get<Arrangement::Vertex_const_handle>(&where)) {
-      cell = &at_vertex[&**v];
-    } else {
-      throw Error("extended NDBG: point location returned no cell");
-    }
-    cell->insert(cell->end(), same.begin(), same.end());
+  const std::vector<std::pair<SphereCellKind, std::uintptr_t>> where = locate_cells(directions);
+  for (std::size_t q = 0; q < where.size(); ++q) {
+    auto& map = where[q].first == SphereCellKind::face   ? at_face
+                : where[q].first == SphereCellKind::edge ? at_edge
+                                                         : at_vertex;
+    map[reinterpret_cast<const void*>(where[q].second)].push_back(q);
   }
   std::size_t found = 0;
   walk(g, [&](const SphereCell& cell, const void* handle, const BlockingGraph&) {

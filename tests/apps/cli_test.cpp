@@ -15,6 +15,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -1283,4 +1284,63 @@ TEST(CliSequences, BadUseAndBadFiles) {
   expect_bad_input(run_cli({"sequences", "--pes", pes, "--before", "lid,wheel"}),
                    {"no part 'wheel'", "'screw1'"});
   expect_bad_input(run_cli({"sequences", "--pes", pes, "--before", "lid"}), {"P,Q"});
+}
+
+// ---------------------------------------------------------------------------------------------
+// `grasp directions` (docs/cli.md, docs/extended.md): tests/data/cli/square-pin.grasp.json is a
+// block with a square through hole along z, a pin of the hole's size in it, flush with the block
+// (touching all four walls), and a plate resting on the block's top beside it. By hand: the pin leaves along +z or
+// −z and no other direction (two single directions); the plate through the closed upper half of
+// the directions, bounded by the circle z = 0, which belongs to it (sliding on the block).
+
+TEST(CliDirections, ThePinLeavesAlongItsHoleOnlyAndThePlateThroughTheUpperHalf) {
+  const std::string file = (fs::path(GRASP_TEST_DATA_DIR) / "cli" / "square-pin.grasp.json").string();
+  const RunResult pin = run_cli({"directions", file, "--moving", "pin", "--json", "-", "-q"});
+  ASSERT_EQ(pin.status, 0) << pin.err;
+  const nlohmann::json p = nlohmann::json::parse(pin.out);
+  EXPECT_EQ(p["moving"], nlohmann::json::array({"pin"}));
+  EXPECT_EQ(p["still"], nlohmann::json::array({"block", "plate"}));
+  EXPECT_TRUE(p["separable"].get<bool>());
+  ASSERT_EQ(p["regions"].size(), 2U);
+  std::set<double> zs;
+  for (const auto& r : p["regions"]) {
+    EXPECT_EQ(r["dimension"], 0);
+    EXPECT_TRUE(r["checked"].get<bool>());
+    EXPECT_EQ(r["direction"][0], 0.0);
+    EXPECT_EQ(r["direction"][1], 0.0);
+    zs.insert(r["direction"][2].get<double>());
+  }
+  EXPECT_EQ(zs, (std::set<double>{-1.0, 1.0}));
+
+  const RunResult plate = run_cli({"directions", file, "--moving", "plate", "--json", "-", "-q"});
+  ASSERT_EQ(plate.status, 0) << plate.err;
+  const nlohmann::json q = nlohmann::json::parse(plate.out);
+  ASSERT_EQ(q["regions"].size(), 1U);
+  const auto& region = q["regions"][0];
+  EXPECT_EQ(region["dimension"], 2);
+  EXPECT_EQ(region["direction"], nlohmann::json::array({0.0, 0.0, 1.0}));
+  ASSERT_FALSE(region["boundary"].empty());
+  for (const auto& arc : region["boundary"]) {
+    EXPECT_TRUE(arc["included"].get<bool>());
+    EXPECT_LT(std::abs(arc["from"][2].get<double>()), 1e-9) << arc.dump();
+    EXPECT_LT(std::abs(arc["to"][2].get<double>()), 1e-9) << arc.dump();
+    EXPECT_GT(arc["normal"][2].get<double>(), 0.999) << arc.dump();  // the region on its left
+  }
+
+  // In words.
+  const RunResult words = run_cli({"directions", file, "--moving", "pin", "-q"});
+  ASSERT_EQ(words.status, 0) << words.err;
+  EXPECT_NE(words.out.find("pin can leave block, plate by one translation:"), std::string::npos)
+      << words.out;
+  EXPECT_NE(words.out.find("along +z exactly"), std::string::npos) << words.out;
+  EXPECT_NE(words.out.find("along -z exactly"), std::string::npos) << words.out;
+}
+
+TEST(CliDirections, BadUse) {
+  const std::string file = (fs::path(GRASP_TEST_DATA_DIR) / "cli" / "square-pin.grasp.json").string();
+  expect_bad_input(run_cli({"directions", file, "--moving", "wheel"}), {"no part 'wheel'", "'pin'"});
+  expect_bad_input(run_cli({"directions", file, "--moving", "pin", "--still", "pin"}),
+                   {"share a part"});
+  expect_bad_input(run_cli({"directions", file, "--moving", "pin,block,plate"}), {"nothing stays"});
+  expect_bad_input(run_cli({"directions", file}), {"--moving"});
 }

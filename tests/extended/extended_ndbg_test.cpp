@@ -266,6 +266,23 @@ TEST(ExtendedNdbg, ABoxInAnLShapedNotchLeavesThroughAClosedQuarterSphere) {
   EXPECT_GE(free_faces, 1);
   EXPECT_GE(free_edges, 2);
   EXPECT_GE(free_vertices, 2);
+  // Merged: one region, holding faces, bounded by arcs of the two half circles x = 0 and z = 0,
+  // which belong to it.
+  const std::vector<SeparatingRegion> regions = ndbg.separating_regions(PartSet::of(2, {0}));
+  ASSERT_EQ(regions.size(), 1U);
+  EXPECT_EQ(regions[0].dimension, 2);
+  EXPECT_TRUE(regions[0].checked);
+  EXPECT_GT(regions[0].direction.x(), 0);
+  EXPECT_GT(regions[0].direction.z(), 0);
+  ASSERT_FALSE(regions[0].boundary.empty());
+  for (const SeparatingRegion::Arc& arc : regions[0].boundary) {
+    EXPECT_TRUE(arc.included);
+    const bool on_x0 = std::abs(arc.from.x()) < 1e-12 && std::abs(arc.to.x()) < 1e-12;
+    const bool on_z0 = std::abs(arc.from.z()) < 1e-12 && std::abs(arc.to.z()) < 1e-12;
+    EXPECT_TRUE(on_x0 || on_z0) << arc.from.transpose() << " to " << arc.to.transpose();
+    // The region on the arc's left: its normal points into d_x > 0 or d_z > 0.
+    EXPECT_GT(on_x0 ? arc.normal.x() : arc.normal.z(), 0.5);
+  }
   EXPECT_TRUE(ndbg.separates(PartSet::of(2, {0}), {0, 1, 0}));   // along both faces
   EXPECT_TRUE(ndbg.separates(PartSet::of(2, {0}), {1, 0, 1}));
   EXPECT_FALSE(ndbg.separates(PartSet::of(2, {0}), {1, 0, -1e-9}));
@@ -298,6 +315,11 @@ TEST(ExtendedNdbg, ATightSquarePegInASlantedBlindHoleLeavesAlongItsAxisOnly) {
   ASSERT_EQ(free_cells.size(), 1U);
   EXPECT_EQ(free_cells[0].kind, NdbgCellKind::vertex);
   EXPECT_LT((free_cells[0].direction - r * Vec3::UnitZ()).norm(), 1e-12);
+  const std::vector<SeparatingRegion> regions = ndbg.separating_regions(PartSet::of(2, {0}));
+  ASSERT_EQ(regions.size(), 1U);
+  EXPECT_EQ(regions[0].dimension, 0);
+  EXPECT_EQ(regions[0].vertices, 1);
+  EXPECT_TRUE(regions[0].boundary.empty());
 }
 
 
@@ -351,6 +373,13 @@ TEST(ExtendedNdbg, ADovetailSliderLeavesAlongItsGrooveOnly) {
   std::sort(free_vertices.begin(), free_vertices.end(), [](const Vec3& a, const Vec3& b) { return a.x() < b.x(); });
   EXPECT_LT((free_vertices[0] - Vec3(-1, 0, 0)).norm(), 1e-12);
   EXPECT_LT((free_vertices[1] - Vec3(1, 0, 0)).norm(), 1e-12);
+  const std::vector<SeparatingRegion> regions = ndbg.separating_regions(PartSet::of(2, {0}));
+  ASSERT_EQ(regions.size(), 2U);
+  for (const SeparatingRegion& r : regions) {
+    EXPECT_EQ(r.dimension, 0);
+    EXPECT_TRUE(r.checked);  // ±x exactly: the nearest small-integer direction of the vertex
+    EXPECT_LT(std::abs(std::abs(r.direction.x()) - 1.0), 1e-15);
+  }
 }
 
 }  // namespace

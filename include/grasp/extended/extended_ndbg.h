@@ -83,6 +83,16 @@ struct ExtendedCell {
   // directions deeper in the face are tried.
   Vec3 edge_point = Vec3::UnitZ();
   Vec3 inward = Vec3::UnitX();
+  // Edges: the ends, and the unit normal of the great circle about which the edge runs
+  // counter-clockwise from `from` to `to` (at most half the circle).
+  Vec3 from = Vec3::UnitX(), to = Vec3::UnitY(), normal = Vec3::UnitZ();
+  // Faces, with traverse(visit, true): each boundary cycle's vertices in order, the face on the
+  // left of each arc (counter-clockwise seen from outside for the outer boundary).
+  std::vector<std::vector<Vec3>> boundary;
+  // Opaque identities within one traversal: this cell's, and an edge's faces (left, right) and
+  // ends (from, to).
+  std::uintptr_t id = 0;
+  std::uintptr_t left = 0, right = 0, from_id = 0, to_id = 0;
 };
 
 // A subassembly removable by one translation to infinity (thesis Thms 5.1–5.2).
@@ -92,6 +102,23 @@ struct RemovableSet {
   bool certified = false;  // `direction` itself checked exactly (separates); else the cell's
                            // rounded point, off the exact cell by round-off
   NdbgCellKind cell = NdbgCellKind::face;  // the kind of cell the direction comes from
+};
+
+// A connected set of directions along which a part set translates away: free cells merged
+// across their incidences (faces through free edges, edges through free vertices).
+struct SeparatingRegion {
+  int dimension = 2;  // 2: holds an open face; 1: arcs only; 0: single directions only
+  std::int64_t faces = 0, edges = 0, vertices = 0;
+  Vec3 direction = Vec3::UnitZ();  // a direction of the region
+  bool checked = false;            // `direction` checked exactly (ExtendedNdbg::separates)
+  // The arcs bounding the region's faces against blocked faces: from, to, the normal about which
+  // the arc runs counter-clockwise (the region on its left), and whether the arc itself belongs
+  // to the region.
+  struct Arc {
+    Vec3 from, to, normal;
+    bool included = false;
+  };
+  std::vector<Arc> boundary;
 };
 
 class ExtendedNdbg {
@@ -113,7 +140,8 @@ class ExtendedNdbg {
 
   // Every vertex, edge and face once with its DBG (weights on arcs()); stops when `visit`
   // returns false, and returns false then.
-  bool traverse(const std::function<bool(const ExtendedCell&, const BlockingGraph&)>& visit);
+  bool traverse(const std::function<bool(const ExtendedCell&, const BlockingGraph&)>& visit,
+                bool boundaries = false);
 
   // For each direction, the weights of arcs() in the cell holding it, as the walk computes them.
   [[nodiscard]] std::vector<std::vector<int>> weights_at(const std::vector<Vec3>& directions);
@@ -139,6 +167,12 @@ class ExtendedNdbg {
   // connected by `neighbours` (per part, the parts it is linked with), the filtering of §5.4.
   [[nodiscard]] std::vector<RemovableSet> removable_sets(
       const std::vector<PartSet>* neighbours = nullptr);
+
+  // The complete set of directions along which `moving` translates away from the others
+  // (thesis §5.5, Thm 5.3): the cells where no arc leaves it, with their boundaries.
+  [[nodiscard]] std::vector<ExtendedCell> separating_cells(const PartSet& moving);
+  // The same merged into connected regions, largest dimension first (then by size).
+  [[nodiscard]] std::vector<SeparatingRegion> separating_regions(const PartSet& moving);
 
   [[nodiscard]] const ExtendedNdbgStats& stats() const { return stats_; }
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "grasp/blocking/blocking_graph.h"
@@ -49,6 +50,16 @@ struct SphereCell {
   Vec3 direction = Vec3::UnitZ();
   Vec3 edge_point = Vec3::UnitZ();  // face: an inner point of a bounding edge (unit)
   Vec3 inward = Vec3::UnitX();      // face: unit normal of that edge's circle, towards the face
+  // Edge: its ends, and the unit normal of its circle about which it runs counter-clockwise
+  // from `from` to `to` (at most half the circle).
+  Vec3 from = Vec3::UnitX(), to = Vec3::UnitY(), normal = Vec3::UnitZ();
+  // Face, when asked for (SphereArrangement::set_boundaries): each boundary cycle's vertices in
+  // order, the face on the left (counter-clockwise seen from outside for its outer boundary).
+  std::vector<std::vector<Vec3>> boundary;
+  // Identities of this cell and, for an edge, of the faces on its left and right and of its two
+  // ends: opaque, equal for the same cell within one walk (how a caller merges cells).
+  std::uintptr_t id = 0;
+  std::uintptr_t left = 0, right = 0, from_id = 0, to_id = 0;
 };
 
 class SphereArrangement {
@@ -70,16 +81,22 @@ class SphereArrangement {
   // as the traversal computes them (batched point location, then the walk).
   std::vector<std::vector<int>> weights_at(BlockingGraph& g, const std::vector<Vec3>& directions);
 
+  // The kind and identity (SphereCell::id) of the cell holding each direction.
+  std::vector<std::pair<SphereCellKind, std::uintptr_t>> locate_cells(const std::vector<Vec3>& directions);
+
   // Whether d lies in region r's open interior, exactly for the double vector d.
   [[nodiscard]] bool contains(int region, const Vec3& d) const;
 
   [[nodiscard]] const SphereStats& stats() const;
+  // Whether walks fill SphereCell::boundary for faces (off: O(1) per face).
+  void set_boundaries(bool on) { boundaries_ = on; }
 
  private:
   bool walk(BlockingGraph& g,
             const std::function<bool(const SphereCell&, const void* key, const BlockingGraph&)>& visit);
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  bool boundaries_ = false;
 };
 
 }  // namespace grasp::detail
