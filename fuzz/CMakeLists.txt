@@ -10,13 +10,16 @@ foreach(format IN LISTS GRASP_FUZZ_FORMATS)
   target_include_directories(grasp_fuzz_${format} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(grasp_fuzz_${format} PRIVATE grasp::io grasp_warnings)
   target_link_options(grasp_fuzz_${format} PRIVATE -fsanitize=fuzzer)
-  # The isolated readers' worker program (load_fuzzer.cpp): no libFuzzer in it.
-  add_executable(grasp_fuzz_worker_${format} load_fuzzer.cpp)
-  target_compile_definitions(grasp_fuzz_worker_${format} PRIVATE GRASP_FUZZ_SUFFIX=".${suffix}"
-                             GRASP_FUZZ_WORKER=1)
-  target_include_directories(grasp_fuzz_worker_${format} PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(grasp_fuzz_worker_${format} PRIVATE grasp::io grasp_warnings)
-  add_dependencies(grasp_fuzz_${format} grasp_fuzz_worker_${format})
+  # The isolated readers' worker program (load_fuzzer.cpp): no libFuzzer in it. OBJ and PLY are
+  # our own readers, fuzzed in process.
+  if(NOT format STREQUAL "obj" AND NOT format STREQUAL "ply")
+    add_executable(grasp_fuzz_worker_${format} load_fuzzer.cpp)
+    target_compile_definitions(grasp_fuzz_worker_${format} PRIVATE GRASP_FUZZ_SUFFIX=".${suffix}"
+                               GRASP_FUZZ_WORKER=1)
+    target_include_directories(grasp_fuzz_worker_${format} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(grasp_fuzz_worker_${format} PRIVATE grasp::io grasp_warnings)
+    add_dependencies(grasp_fuzz_${format} grasp_fuzz_worker_${format})
+  endif()
 endforeach()
 
 # The parent's side of isolation, in process: the deserialiser and the header checks.

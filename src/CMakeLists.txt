@@ -27,6 +27,7 @@ add_library(grasp_io
   io/isolated_load.cpp
   io/serialise.cpp
   io/precheck.cpp
+  io/ply_reader.cpp
   io/facets.cpp
   io/mesh_repair.cpp
   io/curved_facets.cpp

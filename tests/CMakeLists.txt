@@ -62,6 +62,7 @@ grasp_test(grasp_io_tests
   io/occt_mesh_recovery_test.cpp
   io/occt_freeform_test.cpp
   io/precheck_test.cpp
+  io/ply_reader_test.cpp
   io/isolation_test.cpp
 )
 # occt_mesh_recovery_test.cpp builds broken B-rep solids in memory, reads STEP and meshes them

@@ -57,9 +57,8 @@ std::string isolated_reader_name(const std::filesystem::path& path) {
   if (ends_with(name, ".iges") || ends_with(name, ".igs")) return "the IGES reader (OpenCASCADE)";
   if (ends_with(name, ".brep")) return "the BREP reader (OpenCASCADE)";
   if (ends_with(name, ".stl")) return "the STL reader (Assimp)";
-  if (ends_with(name, ".ply")) return "the PLY reader (Assimp)";
   if (ends_with(name, ".gltf") || ends_with(name, ".glb")) return "the glTF reader (Assimp)";
-  return {};  // OBJ (our own reader), or an unknown type refused below
+  return {};  // OBJ and PLY (our own readers), or an unknown type refused below
 }
 
 LoadResult load_assembly(const std::filesystem::path& path, const LoadOptions& options) {

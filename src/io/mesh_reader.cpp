@@ -32,6 +32,7 @@
 #include "grasp/io/load.h"
 #include "grasp/model/error.h"
 #include "io/detail/mesh_repair.h"
+#include "io/detail/ply.h"
 #include "io/detail/precheck.h"
 #include "io/detail/readers.h"
 
@@ -442,7 +443,7 @@ std::vector<RawPart> read_with_assimp(const fs::path& path) {
   const std::string file = path.string();
   const std::string ext = lower(path.extension().string());
   const std::string stem = path.stem().string();
-  if (ext == ".ply" || ext == ".glb") {
+  if (ext == ".glb") {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(file, "cannot open the file for reading");
     std::string head(64 * 1024, '\0');
@@ -450,14 +451,6 @@ std::vector<RawPart> read_with_assimp(const fs::path& path) {
     head.resize(static_cast<std::size_t>(in.gcount()));
     std::error_code ec;
     const std::uintmax_t size = fs::file_size(path, ec);
-    if (ext == ".ply") {
-      check_ply_header(head, ec ? head.size() : size, file);
-      if (head.find("format ascii") != std::string::npos) {
-        std::ifstream whole(path, std::ios::binary);
-        const std::string text((std::istreambuf_iterator<char>(whole)), std::istreambuf_iterator<char>());
-        check_ply_ascii_body(text, file);
-      }
-    }
     if (ext == ".glb") check_glb_header(head, ec ? head.size() : size, file);
   }
   Assimp::Importer importer;
@@ -482,8 +475,21 @@ std::vector<RawPart> read_with_assimp(const fs::path& path) {
   return parts;
 }
 
+// PLY by our own reader (io/detail/ply.h): one part named by the file stem.
+std::vector<RawPart> read_ply(const fs::path& path) {
+  const std::string file = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(file, "cannot open the file for reading");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  RawPart part{path.stem().string(), read_ply_text(text, file)};
+  if (part.mesh.triangles.empty()) throw Error(file, "no triangles in the file");
+  return {std::move(part)};
+}
+
 std::vector<RawPart> read_raw(const fs::path& path) {
-  if (lower(path.extension().string()) == ".obj") return read_obj(path);
+  const std::string ext = lower(path.extension().string());
+  if (ext == ".obj") return read_obj(path);
+  if (ext == ".ply") return read_ply(path);
   return read_with_assimp(path);
 }
 

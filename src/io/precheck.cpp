@@ -48,29 +48,25 @@ int ply_type_size(std::string_view t) {
 
 }  // namespace
 
-namespace {
+PlyType ply_type(std::string_view t) {
+  if (t == "char" || t == "int8") return {1, 'i'};
+  if (t == "uchar" || t == "uint8") return {1, 'u'};
+  if (t == "short" || t == "int16") return {2, 'i'};
+  if (t == "ushort" || t == "uint16") return {2, 'u'};
+  if (t == "int" || t == "int32") return {4, 'i'};
+  if (t == "uint" || t == "uint32") return {4, 'u'};
+  if (t == "float" || t == "float32") return {4, 'f'};
+  if (t == "double" || t == "float64") return {8, 'f'};
+  return {0, '?'};
+}
 
-struct PlyElement {
-  unsigned long long count = 0;
-  unsigned long long min_bytes = 0;  // binary: the least one element can take
-  unsigned long long properties = 0;
-  std::vector<bool> lists;  // per property, whether it is a list
-};
-struct PlyHeader {
-  bool binary = false;
-  std::vector<PlyElement> elements;
-  std::size_t body = 0;  // offset of the first byte after the header
-  int lines = 0;         // the header's lines
-};
-
-// The header's structure; throws grasp::Error(file, ...) naming the line of any damage.
 PlyHeader parse_ply_header(std::string_view start, const std::string& file) {
   const auto fail = [&](int line, const std::string& what) {
     throw Error(file, "damaged PLY header: " + what + " on line " + std::to_string(line));
   };
   using Element = PlyElement;
   std::vector<Element> elements;
-  bool binary = false;
+  bool binary = false, big_endian = false;
   bool format = false;
   std::size_t at = 0;
   int lines = 0;
@@ -98,6 +94,7 @@ PlyHeader parse_ply_header(std::string_view start, const std::string& file) {
           (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian"))
         fail(line, "no 'format ascii|binary_little_endian|binary_big_endian 1.0' line after 'ply'");
       binary = w[1] != "ascii";
+      big_endian = w[1] == "binary_big_endian";
       format = true;
       continue;
     }
@@ -106,7 +103,7 @@ PlyHeader parse_ply_header(std::string_view start, const std::string& file) {
       if (w.size() != 3 || !is_integer(w[2]) || w[2].front() == '-' ||
           std::from_chars(w[2].data(), w[2].data() + w[2].size(), n).ec != std::errc())
         fail(line, "'" + std::string(trim(text)) + "' is not 'element NAME COUNT'");
-      elements.push_back({n, 0, 0, {}});
+      elements.push_back({std::string(w[1]), n, 0, 0, {}});
       continue;
     }
     if (key == "property") {
@@ -117,10 +114,10 @@ PlyHeader parse_ply_header(std::string_view start, const std::string& file) {
         if (count_size == 0 || ply_type_size(w[3]) == 0)
           fail(line, "unknown type in '" + std::string(trim(text)) + "'");
         e.min_bytes += static_cast<unsigned long long>(count_size);
-        e.lists.push_back(true);
+        e.props.push_back({std::string(w[4]), ply_type(w[3]), true, ply_type(w[2])});
       } else if (w.size() == 3 && ply_type_size(w[1]) != 0) {
         e.min_bytes += static_cast<unsigned long long>(ply_type_size(w[1]));
-        e.lists.push_back(false);
+        e.props.push_back({std::string(w[2]), ply_type(w[1]), false, {}});
       } else {
         fail(line, "'" + std::string(trim(text)) +
                        "' is not 'property TYPE NAME' or 'property "
@@ -131,10 +128,8 @@ PlyHeader parse_ply_header(std::string_view start, const std::string& file) {
     }
     fail(line, "unknown keyword '" + std::string(key) + "'");
   }
-  return {binary, std::move(elements), at, lines};
+  return {binary, big_endian, std::move(elements), at, lines};
 }
-
-}  // namespace
 
 void check_ply_header(std::string_view start, std::uintmax_t file_size, const std::string& file) {
   const PlyHeader h = parse_ply_header(start, file);
@@ -225,54 +220,6 @@ void check_brep_text(std::string_view text, const std::string& file) {
     throw Error(file,
                 "damaged BREP file: it does not end with the root shape's reference (is the "
                 "file truncated?)");
-}
-
-bool check_ply_ascii_body(std::string_view text, const std::string& file) {
-  const PlyHeader h = parse_ply_header(text, file);
-  if (h.binary) return false;
-  // Whitespace-separated tokens of the body, with their line numbers.
-  std::size_t at = h.body;
-  int line = h.lines + 1, last = h.lines;  // the line being read; that of the last token
-  const auto next = [&](std::string_view& token) {
-    while (at < text.size() && std::isspace(static_cast<unsigned char>(text[at]))) {
-      if (text[at] == '\n') ++line;
-      ++at;
-    }
-    if (at >= text.size()) return false;
-    const std::size_t from = at;
-    while (at < text.size() && !std::isspace(static_cast<unsigned char>(text[at]))) ++at;
-    token = text.substr(from, at - from);
-    last = line;
-    return true;
-  };
-  // No list can hold more entries than the body has tokens left: an upper bound from the bytes
-  // (one digit and one space per token).
-  std::string_view token;
-  for (const PlyElement& e : h.elements) {
-    for (unsigned long long i = 0; i < e.count; ++i) {
-      for (const bool list : e.lists) {
-        if (!next(token))
-          throw Error(file, "damaged PLY file: the data ends on line " + std::to_string(last) +
-                                " before the header's elements do (is the file truncated?)");
-        if (!list) continue;
-        unsigned long long n = 0;
-        const auto r = std::from_chars(token.data(), token.data() + token.size(), n);
-        if (r.ec != std::errc() || r.ptr != token.data() + token.size())
-          throw Error(file, "damaged PLY file: the list length '" + std::string(token.substr(0, 24)) +
-                                "' on line " + std::to_string(line) + " is not a count");
-        const unsigned long long left = (text.size() - at) / 2 + 1;
-        if (n > left)
-          throw Error(file, "damaged PLY file: a list on line " + std::to_string(line) +
-                                " claims " + std::to_string(n) + " entries, more than the " +
-                                std::to_string(text.size() - at) + " bytes after it can hold");
-        for (unsigned long long k = 0; k < n; ++k)
-          if (!next(token))
-            throw Error(file, "damaged PLY file: the data ends on line " + std::to_string(last) +
-                                  " inside a list (is the file truncated?)");
-      }
-    }
-  }
-  return true;
 }
 
 }  // namespace grasp::detail

@@ -94,7 +94,8 @@ TEST(IsolatedLoad, AReaderOverItsTimeIsStopped) {
 TEST(IsolatedLoad, OurOwnReaderIsNotIsolated) {
   EXPECT_EQ(isolated_reader_name(example("blocks.obj")), "");
   EXPECT_EQ(isolated_reader_name(example("crate.step")), "the STEP reader (OpenCASCADE)");
-  EXPECT_EQ(isolated_reader_name("x.PLY"), "the PLY reader (Assimp)");
+  EXPECT_EQ(isolated_reader_name("x.PLY"), "");  // our own PLY reader (io/detail/ply.h)
+  EXPECT_EQ(isolated_reader_name("x.stl"), "the STL reader (Assimp)");
 }
 
 // Every cut of a serialised result is refused; so is every damaged copy that does not happen to

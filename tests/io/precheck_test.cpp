@@ -37,43 +37,6 @@ TEST(PlyHeader, AcceptsASoundFile) {
             "");
 }
 
-std::string ply_body_message(const std::string& text) {
-  try {
-    check_ply_ascii_body(text, "m.ply");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return {};
-}
-
-TEST(PlyBody, AcceptsASoundAsciiFileAndSkipsBinaryOnes) {
-  EXPECT_EQ(ply_body_message(kHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "");
-  // Values spread over lines as the tokens come: still sound.
-  EXPECT_EQ(ply_body_message(kHeader + "0 0 0 1 0\n0 0 1 0\n3\n0 1 2\n"), "");
-  EXPECT_FALSE(check_ply_ascii_body("ply\nformat binary_little_endian 1.0\nelement vertex 1\n"
-                                    "property float x\nend_header\n" + std::string(4, '\0'),
-                                    "m.ply"));
-}
-
-TEST(PlyBody, RefusesAListLongerThanTheFileAndMissingValues) {
-  // The fuzzer's hangs (tests/data/damaged/cube-face-list-*-hang.ply): a face list of
-  // 42222222222222222222222222222222222 entries, which Assimp read for minutes.
-  EXPECT_NE(ply_body_message(kHeader + "0 0 0\n1 0 0\n0 1 0\n42222222222222222222222222222222222 0 1 2\n")
-                .find("m.ply: damaged PLY file: the list length '422222222222222222222222' on line 13 is "
-                      "not a count"),
-            std::string::npos)
-      << ply_body_message(kHeader + "0 0 0\n1 0 0\n0 1 0\n42222222222222222222222222222222222 0 1 2\n");
-  EXPECT_NE(ply_body_message(kHeader + "0 0 0\n1 0 0\n0 1 0\n4000 0 1 2\n")
-                .find("a list on line 13 claims 4000 entries, more than the 7 bytes after it can hold"),
-            std::string::npos)
-      << ply_body_message(kHeader + "0 0 0\n1 0 0\n0 1 0\n4000 0 1 2\n");
-  EXPECT_NE(ply_body_message(kHeader + "0 0 0\n1 0 0\n0 1\n").find("the data ends on line 12"),
-            std::string::npos)
-      << ply_body_message(kHeader + "0 0 0\n1 0 0\n0 1\n");
-  EXPECT_NE(ply_body_message(kHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1\n").find("inside a list"),
-            std::string::npos);
-}
-
 TEST(PlyHeader, RefusesADamagedKeywordOrType) {
   // The fuzzer's hang (tests/data/damaged/block-bad-header-hang.ply): "int" became "i%t".
   std::string bad = kHeader;
