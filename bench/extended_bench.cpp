@@ -13,8 +13,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -38,7 +38,8 @@ grasp::TriangleMesh block(const Vec3& c, const Vec3& h, const Eigen::Matrix3d& r
   for (int z = 0; z < 2; ++z)
     for (int y = 0; y < 2; ++y)
       for (int x = 0; x < 2; ++x)
-        m.vertices.push_back(c + r * Vec3((2 * x - 1) * h.x(), (2 * y - 1) * h.y(), (2 * z - 1) * h.z()));
+        m.vertices.push_back(
+            c + r * Vec3((2 * x - 1) * h.x(), (2 * y - 1) * h.y(), (2 * z - 1) * h.z()));
   m.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
                  {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
   return m;
@@ -75,9 +76,9 @@ void table_5_1(benchmark::State& state) {
   const int v = static_cast<int>(state.range(0)), n = static_cast<int>(state.range(1));
   // GRASP_BENCH_SAMPLES caps the samples per row (quick runs).
   const char* cap = std::getenv("GRASP_BENCH_SAMPLES");
-  const int k = v / 8,
-            samples = cap != nullptr ? std::min(static_cast<int>(state.range(2)), std::max(1, std::atoi(cap)))
-                                     : static_cast<int>(state.range(2));
+  const int k = v / 8, samples = cap != nullptr ? std::min(static_cast<int>(state.range(2)),
+                                                           std::max(1, std::atoi(cap)))
+                                                : static_cast<int>(state.range(2));
   std::vector<double> times;
   std::size_t peak = 0;
   grasp::ExtendedNdbgStats last;
@@ -97,12 +98,14 @@ void table_5_1(benchmark::State& state) {
         return true;
       });
       high = std::max(high, heap_in_use());
-      times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      times.push_back(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       peak = std::max(peak, high > before ? high - before : 0);
       last = ndbg.stats();
     }
   }
-  const double mean = std::accumulate(times.begin(), times.end(), 0.0) / static_cast<double>(times.size());
+  const double mean =
+      std::accumulate(times.begin(), times.end(), 0.0) / static_cast<double>(times.size());
   std::vector<double> sorted = times;
   std::sort(sorted.begin(), sorted.end());
   state.counters["v"] = v;

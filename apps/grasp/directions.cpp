@@ -28,8 +28,8 @@ std::vector<std::string> split_names(const std::string& text) {
   return out;
 }
 
-PartSet parts_named(const Assembly& a, const std::vector<std::string>& names, const std::string& option,
-                    const std::string& file) {
+PartSet parts_named(const Assembly& a, const std::vector<std::string>& names,
+                    const std::string& option, const std::string& file) {
   PartSet s(static_cast<int>(a.parts.size()));
   for (const std::string& n : names) {
     const int k = a.find_part(n);
@@ -51,8 +51,7 @@ nlohmann::json vec(const Vec3& v) {
 // "+x" for an axis, else three decimals.
 std::string words(const Vec3& d) {
   for (int k = 0; k < 3; ++k)
-    if (std::abs(std::abs(d[k]) - 1.0) < 1e-12)
-      return std::string(d[k] > 0 ? "+" : "-") + "xyz"[k];
+    if (std::abs(std::abs(d[k]) - 1.0) < 1e-12) return std::string(d[k] > 0 ? "+" : "-") + "xyz"[k];
   char buf[96];
   std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f)", d.x(), d.y(), d.z());
   return buf;
@@ -60,7 +59,8 @@ std::string words(const Vec3& d) {
 
 std::string names(const Assembly& a, const PartSet& s) {
   std::string out;
-  s.for_each([&](int i) { out += (out.empty() ? "" : ", ") + a.parts[static_cast<std::size_t>(i)].name; });
+  s.for_each(
+      [&](int i) { out += (out.empty() ? "" : ", ") + a.parts[static_cast<std::size_t>(i)].name; });
   return out;
 }
 
@@ -74,8 +74,7 @@ void add_directions_command(CLI::App& app, DirectionsArgs& args) {
   cmd->add_option("--moving", args.moving, "The parts that move together (names, comma-separated)")
       ->required()
       ->type_name("A,B");
-  cmd->add_option("--still", args.still,
-                  "The parts that stay (names; default: every other part)")
+  cmd->add_option("--still", args.still, "The parts that stay (names; default: every other part)")
       ->type_name("C,D");
   cmd->add_option("--json", args.json,
                   "Write the directions as JSON to OUT ('-': standard output, the words then go to "
@@ -137,17 +136,20 @@ int run_directions(const DirectionsArgs& args, const Console& console) {
   for (const SeparatingRegion& r : regions) {
     nlohmann::json arcs = nlohmann::json::array();
     for (const SeparatingRegion::Arc& arc : r.boundary)
-      arcs.push_back({{"from", vec(arc.from)}, {"to", vec(arc.to)}, {"normal", vec(arc.normal)},
+      arcs.push_back({{"from", vec(arc.from)},
+                      {"to", vec(arc.to)},
+                      {"normal", vec(arc.normal)},
                       {"included", arc.included}});
-    j["regions"].push_back({{"dimension", r.dimension},
-                            {"direction", vec(r.direction)},
-                            {"checked", r.checked},
-                            {"cells", {{"faces", r.faces}, {"edges", r.edges}, {"vertices", r.vertices}}},
-                            {"boundary", arcs}});
+    j["regions"].push_back(
+        {{"dimension", r.dimension},
+         {"direction", vec(r.direction)},
+         {"checked", r.checked},
+         {"cells", {{"faces", r.faces}, {"edges", r.edges}, {"vertices", r.vertices}}},
+         {"boundary", arcs}});
   }
   const ExtendedNdbgStats& s = ndbg.stats();
-  j["arrangement"] = {{"pieces", s.pieces},   {"regions", s.regions}, {"vertices", s.vertices},
-                      {"edges", s.edges},     {"faces", s.faces},     {"seconds", s.build_seconds}};
+  j["arrangement"] = {{"pieces", s.pieces}, {"regions", s.regions}, {"vertices", s.vertices},
+                      {"edges", s.edges},   {"faces", s.faces},     {"seconds", s.build_seconds}};
 
   std::ostringstream w;
   if (regions.empty()) {
@@ -158,7 +160,8 @@ int run_directions(const DirectionsArgs& args, const Console& console) {
       const SeparatingRegion& r = regions[k];
       if (r.dimension == 0) {
         w << "  along " << words(r.direction) << " exactly";
-        if (r.vertices > 1) w << " (and " << r.vertices - 1 << " more single directions next to it)";
+        if (r.vertices > 1)
+          w << " (and " << r.vertices - 1 << " more single directions next to it)";
       } else if (r.dimension == 1) {
         w << "  along an arc of directions through " << words(r.direction);
       } else {

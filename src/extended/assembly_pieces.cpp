@@ -47,11 +47,12 @@ ExtendedNdbg extended_ndbg(const Assembly& assembly, const ConnectionGraph& grap
     const double e = 0.5 * tolerance + part.mesh_deflection;
     const std::size_t before = pieces.size();
     if (convex_mesh(part.mesh, tolerance)) {
-      for (ConvexPiece& p : erode(convex_piece(local[i], part.mesh), e)) pieces.push_back(std::move(p));
+      for (ConvexPiece& p : erode(convex_piece(local[i], part.mesh), e))
+        pieces.push_back(std::move(p));
     } else {
       for (int t = 0; t < static_cast<int>(part.mesh.triangles.size()); ++t) {
-        const ConvexPiece tri = triangle_piece(local[i], part.mesh.corner(t, 0), part.mesh.corner(t, 1),
-                                               part.mesh.corner(t, 2));
+        const ConvexPiece tri = triangle_piece(local[i], part.mesh.corner(t, 0),
+                                               part.mesh.corner(t, 1), part.mesh.corner(t, 2));
         for (ConvexPiece& p : erode(tri, e, part.mesh.normal(t))) pieces.push_back(std::move(p));
       }
     }
@@ -63,8 +64,9 @@ ExtendedNdbg extended_ndbg(const Assembly& assembly, const ConnectionGraph& grap
     total += k;
   }
   if (pairs > options.max_piece_pairs)
-    throw Error(assembly.source, "extended NDBG: " + std::to_string(pieces.size()) + " pieces make " +
-                                     std::to_string(pairs) + " pairs, more than the limit of " +
+    throw Error(assembly.source, "extended NDBG: " + std::to_string(pieces.size()) +
+                                     " pieces make " + std::to_string(pairs) +
+                                     " pairs, more than the limit of " +
                                      std::to_string(options.max_piece_pairs) +
                                      " (the parts are not convex: each triangle is a piece)");
   std::vector<DirectionalConstraint> contacts;
@@ -72,9 +74,11 @@ ExtendedNdbg extended_ndbg(const Assembly& assembly, const ConnectionGraph& grap
     if (link.a < 0 || link.b < 0 || link.a >= static_cast<int>(local.size()) ||
         link.b >= static_cast<int>(local.size()))
       continue;
-    if (local[static_cast<std::size_t>(link.a)] < 0 || local[static_cast<std::size_t>(link.b)] < 0) continue;
+    if (local[static_cast<std::size_t>(link.a)] < 0 || local[static_cast<std::size_t>(link.b)] < 0)
+      continue;
     for (const PointPlaneConstraint& c : link.constraints)
-      contacts.push_back({local[static_cast<std::size_t>(c.moving)], local[static_cast<std::size_t>(c.still)], c.normal});
+      contacts.push_back({local[static_cast<std::size_t>(c.moving)],
+                          local[static_cast<std::size_t>(c.still)], c.normal});
   }
   return ExtendedNdbg(count, pieces, contacts);
 }

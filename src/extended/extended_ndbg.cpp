@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <unordered_map>
 #include <optional>
+#include <unordered_map>
 
 #include "extended/detail/sphere_arrangement.h"
 #include "grasp/model/error.h"
@@ -158,7 +158,8 @@ ExtendedNdbg::ExtendedNdbg(int parts, const std::vector<ConvexPiece>& given,
   const std::vector<ConvexPiece> pieces = snapped(given);
   const auto start = std::chrono::steady_clock::now();
   if (parts < 0) throw Error("extended NDBG: a negative part count");
-  arc_of_.assign(static_cast<std::size_t>(parts), std::vector<int>(static_cast<std::size_t>(parts), -1));
+  arc_of_.assign(static_cast<std::size_t>(parts),
+                 std::vector<int>(static_cast<std::size_t>(parts), -1));
   auto arc = [&](int i, int j) {
     int& id = arc_of_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
     if (id < 0) {
@@ -208,10 +209,9 @@ ExtendedNdbg::ExtendedNdbg(int parts, const std::vector<ConvexPiece>& given,
     }
   }
   for (const DirectionalConstraint& c : contacts) {
-    if (c.moving < 0 || c.moving >= parts || c.still < 0 || c.still >= parts ||
-        c.moving == c.still)
-      throw Error("extended NDBG: a contact constraint between parts " +
-                  std::to_string(c.moving) + " and " + std::to_string(c.still));
+    if (c.moving < 0 || c.moving >= parts || c.still < 0 || c.still >= parts || c.moving == c.still)
+      throw Error("extended NDBG: a contact constraint between parts " + std::to_string(c.moving) +
+                  " and " + std::to_string(c.still));
     detail::SphereRegion r;
     r.kind = detail::SphereRegion::Kind::half;
     r.arc = arc(c.moving, c.still);
@@ -246,25 +246,26 @@ bool ExtendedNdbg::traverse(
     const std::function<bool(const ExtendedCell&, const BlockingGraph&)>& visit, bool boundaries) {
   BlockingGraph g(parts_, arcs_);
   sphere_->set_boundaries(boundaries);
-  const bool done = sphere_->traverse(g, [&](const detail::SphereCell& c, const BlockingGraph& dbg) {
-    ExtendedCell cell;
-    cell.kind = c.kind == detail::SphereCellKind::vertex ? NdbgCellKind::vertex
-                : c.kind == detail::SphereCellKind::edge ? NdbgCellKind::edge
-                                                         : NdbgCellKind::face;
-    cell.direction = c.direction;
-    cell.edge_point = c.edge_point;
-    cell.inward = c.inward;
-    cell.from = c.from;
-    cell.to = c.to;
-    cell.normal = c.normal;
-    cell.boundary = c.boundary;
-    cell.id = c.id;
-    cell.left = c.left;
-    cell.right = c.right;
-    cell.from_id = c.from_id;
-    cell.to_id = c.to_id;
-    return visit(cell, dbg);
-  });
+  const bool done =
+      sphere_->traverse(g, [&](const detail::SphereCell& c, const BlockingGraph& dbg) {
+        ExtendedCell cell;
+        cell.kind = c.kind == detail::SphereCellKind::vertex ? NdbgCellKind::vertex
+                    : c.kind == detail::SphereCellKind::edge ? NdbgCellKind::edge
+                                                             : NdbgCellKind::face;
+        cell.direction = c.direction;
+        cell.edge_point = c.edge_point;
+        cell.inward = c.inward;
+        cell.from = c.from;
+        cell.to = c.to;
+        cell.normal = c.normal;
+        cell.boundary = c.boundary;
+        cell.id = c.id;
+        cell.left = c.left;
+        cell.right = c.right;
+        cell.from_id = c.from_id;
+        cell.to_id = c.to_id;
+        return visit(cell, dbg);
+      });
   stats_.crossings = sphere_->stats().crossings;
   return done;
 }
@@ -399,8 +400,8 @@ std::vector<SeparatingRegion> ExtendedNdbg::separating_regions(const PartSet& mo
     const std::uintptr_t face = l ? c.left : c.right;
     SeparatingRegion& region = out[index[find(face)]];
     // Oriented with the region on the left.
-    region.boundary.push_back({l ? c.from : c.to, l ? c.to : c.from, l ? c.normal : Vec3(-c.normal),
-                               free_of[c.id]});
+    region.boundary.push_back(
+        {l ? c.from : c.to, l ? c.to : c.from, l ? c.normal : Vec3(-c.normal), free_of[c.id]});
   }
   // A region's direction: the first of the lattice directions with coordinates in {−1, 0, 1}
   // (the axes first) that lies in it, else one from the cell of its highest dimension.
@@ -454,10 +455,11 @@ std::vector<SeparatingRegion> ExtendedNdbg::separating_regions(const PartSet& mo
     out[k].direction = d ? *d : best[k]->direction;
     out[k].checked = d.has_value();
   }
-  std::stable_sort(out.begin(), out.end(), [](const SeparatingRegion& a, const SeparatingRegion& b) {
-    if (a.dimension != b.dimension) return a.dimension > b.dimension;
-    return a.faces + a.edges + a.vertices > b.faces + b.edges + b.vertices;
-  });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const SeparatingRegion& a, const SeparatingRegion& b) {
+                     if (a.dimension != b.dimension) return a.dimension > b.dimension;
+                     return a.faces + a.edges + a.vertices > b.faces + b.edges + b.vertices;
+                   });
   return out;
 }
 

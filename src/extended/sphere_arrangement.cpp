@@ -16,17 +16,17 @@
 // runs along its curve is on the side where normal·d > 0, the twin's face on the other side.
 // Whether the face of a halfedge lies inside a region bounded on its edge is then the sign of
 // (the region's inner normal)·(the halfedge's left normal): exact.
-// CGAL here runs single-threaded (a mutex serialises every use, cgal_mutex below): with its thread support
-// every exact evaluation of a lazy number went through std::call_once and a futex system call,
-// two fifths of the run time.
+// CGAL here runs single-threaded (a mutex serialises every use, cgal_mutex below): with its thread
+// support every exact evaluation of a lazy number went through std::call_once and a futex system
+// call, two fifths of the run time.
 #define CGAL_HAS_NO_THREADS 1
 
 #include "extended/detail/sphere_arrangement.h"
 
-#include <CGAL/Arr_naive_point_location.h>
 #include <CGAL/Arr_consolidated_curve_data_traits_2.h>
 #include <CGAL/Arr_extended_dcel.h>
 #include <CGAL/Arr_geodesic_arc_on_sphere_traits_2.h>
+#include <CGAL/Arr_naive_point_location.h>
 #include <CGAL/Arr_spherical_topology_traits_2.h>
 #include <CGAL/Arrangement_on_surface_2.h>
 #include <CGAL/Convex_hull_traits_adapter_2.h>
@@ -35,12 +35,12 @@
 #include <CGAL/property_map.h>
 
 #include <algorithm>
-#include <mutex>
 #include <array>
-#include <map>
-#include <string>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <numeric>
+#include <string>
 #include <unordered_map>
 #include <utility>
 
@@ -74,9 +74,10 @@ using VertexH = Arrangement::Vertex_handle;
 // batched point location fails), and the directions users care about (axes, faces of boxes) lie
 // exactly there. The rotation is the integer matrix of the quaternion (2, 1, 3, 5), 39 times a
 // rotation: exact on doubles, and it keeps every sign of a dot or cross product.
-constexpr int kRot[3][3] = {{2 * 2 + 1 * 1 - 3 * 3 - 5 * 5, 2 * (1 * 3 - 2 * 5), 2 * (1 * 5 + 2 * 3)},
-                            {2 * (1 * 3 + 2 * 5), 2 * 2 - 1 * 1 + 3 * 3 - 5 * 5, 2 * (3 * 5 - 2 * 1)},
-                            {2 * (1 * 5 - 2 * 3), 2 * (3 * 5 + 2 * 1), 2 * 2 - 1 * 1 - 3 * 3 + 5 * 5}};
+constexpr int kRot[3][3] = {
+    {2 * 2 + 1 * 1 - 3 * 3 - 5 * 5, 2 * (1 * 3 - 2 * 5), 2 * (1 * 5 + 2 * 3)},
+    {2 * (1 * 3 + 2 * 5), 2 * 2 - 1 * 1 + 3 * 3 - 5 * 5, 2 * (3 * 5 - 2 * 1)},
+    {2 * (1 * 5 - 2 * 3), 2 * (3 * 5 + 2 * 1), 2 * 2 - 1 * 1 - 3 * 3 + 5 * 5}};
 
 Vec3 rotate(const Vec3& v) {
   Vec3 r;
@@ -122,7 +123,8 @@ Vector exact_difference(const Vec3& h, const Vec3& t) {
 Vec3 unit_double(const Vector& v) {
   const Vec3 d(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z()));
   Vec3 back;
-  for (int i = 0; i < 3; ++i) back[i] = kRot[0][i] * d.x() + kRot[1][i] * d.y() + kRot[2][i] * d.z();
+  for (int i = 0; i < 3; ++i)
+    back[i] = kRot[0][i] * d.x() + kRot[1][i] * d.y() + kRot[2][i] * d.z();
   const double n = back.norm();
   return n > 0 ? Vec3(back / n) : Vec3(Vec3::UnitZ());
 }
@@ -185,7 +187,8 @@ struct SphereArrangement::Impl {
   void cross(Halfedge h, BlockingGraph& g) {
     const Vector left = left_normal(h);
     for (const int b : h->curve().data()) {
-      const int arc = regions[static_cast<std::size_t>(boundaries[static_cast<std::size_t>(b)].region)].arc;
+      const int arc =
+          regions[static_cast<std::size_t>(boundaries[static_cast<std::size_t>(b)].region)].arc;
       g.add(arc, inside_left(b, left) ? -1 : +1);
       ++stats.crossings;
     }
@@ -232,9 +235,9 @@ void SphereArrangement::Impl::add_region(const SphereRegion& in,
       // The chart: the plane axis·x = 1 with the basis u = axis × e, v = axis × u (u × v along
       // +axis, so counter-clockwise in (u, v) is counter-clockwise seen from outside).
       const Vec3 a = axis_d.cwiseAbs();
-      const Vector e = a.x() <= a.y() && a.x() <= a.z()   ? Vector(1, 0, 0)
-                       : a.y() <= a.z()                    ? Vector(0, 1, 0)
-                                                           : Vector(0, 0, 1);
+      const Vector e = a.x() <= a.y() && a.x() <= a.z() ? Vector(1, 0, 0)
+                       : a.y() <= a.z()                 ? Vector(0, 1, 0)
+                                                        : Vector(0, 0, 1);
       const Vector u = CGAL::cross_product(axis, e);
       const Vector v = CGAL::cross_product(axis, u);
       std::vector<K::Point_2> chart;
@@ -346,11 +349,14 @@ bool SphereArrangement::walk(BlockingGraph& g, const Visit& visit) {
     const Vector left = Impl::left_normal(h0);
     for (const int b : h0->curve().data())
       if (m.inside_left(b, left))
-        g.add(m.regions[static_cast<std::size_t>(m.boundaries[static_cast<std::size_t>(b)].region)].arc, +1);
+        g.add(m.regions[static_cast<std::size_t>(m.boundaries[static_cast<std::size_t>(b)].region)]
+                  .arc,
+              +1);
   }
 
   auto region_arc = [&](int b) {
-    return m.regions[static_cast<std::size_t>(m.boundaries[static_cast<std::size_t>(b)].region)].arc;
+    return m.regions[static_cast<std::size_t>(m.boundaries[static_cast<std::size_t>(b)].region)]
+        .arc;
   };
   // Cells next to face f (g holds its DBG): h's edge, then h's target vertex.
   auto visit_edge_and_vertex = [&](Halfedge h) -> bool {
@@ -383,12 +389,14 @@ bool SphereArrangement::walk(BlockingGraph& g, const Visit& visit) {
       std::vector<int> through;
       auto c = v->incident_halfedges(), first = c;
       do {
-        for (const int b : c->curve().data()) through.push_back(m.boundaries[static_cast<std::size_t>(b)].region);
+        for (const int b : c->curve().data())
+          through.push_back(m.boundaries[static_cast<std::size_t>(b)].region);
       } while (++c != first);
       std::sort(through.begin(), through.end());
       through.erase(std::unique(through.begin(), through.end()), through.end());
       std::vector<int> on_edge;
-      for (const int b : h->curve().data()) on_edge.push_back(m.boundaries[static_cast<std::size_t>(b)].region);
+      for (const int b : h->curve().data())
+        on_edge.push_back(m.boundaries[static_cast<std::size_t>(b)].region);
       std::vector<int> removed;
       for (const int r : through) {
         if (std::find(on_edge.begin(), on_edge.end(), r) != on_edge.end()) continue;
@@ -409,11 +417,13 @@ bool SphereArrangement::walk(BlockingGraph& g, const Visit& visit) {
     std::vector<Halfedge> hs;
     for (auto ccb = f->outer_ccbs_begin(); ccb != f->outer_ccbs_end(); ++ccb) {
       auto c = *ccb, first = c;
-      do hs.push_back(c); while (++c != first);
+      do hs.push_back(c);
+      while (++c != first);
     }
     for (auto ccb = f->inner_ccbs_begin(); ccb != f->inner_ccbs_end(); ++ccb) {
       auto c = *ccb, first = c;
-      do hs.push_back(c); while (++c != first);
+      do hs.push_back(c);
+      while (++c != first);
     }
     return hs;
   };

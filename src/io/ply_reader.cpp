@@ -19,8 +19,12 @@ namespace {
 class Body {
  public:
   Body(std::string_view text, const PlyHeader& h, const std::string& file)
-      : text_(text), at_(h.body), binary_(h.binary), big_(h.binary && h.big_endian),
-        line_(h.lines + 1), file_(file) {}
+      : text_(text),
+        at_(h.body),
+        binary_(h.binary),
+        big_(h.binary && h.big_endian),
+        line_(h.lines + 1),
+        file_(file) {}
 
   double number(const PlyType& t, const char* what) {
     if (binary_) return binary_value(t, what);
@@ -28,7 +32,8 @@ class Body {
     double v = 0.0;
     const auto r = std::from_chars(token.data(), token.data() + token.size(), v);
     if (r.ec != std::errc() || r.ptr != token.data() + token.size())
-      fail(std::string("'") + std::string(token.substr(0, 24)) + "' is not a number (" + what + ")");
+      fail(std::string("'") + std::string(token.substr(0, 24)) + "' is not a number (" + what +
+           ")");
     return v;
   }
 
@@ -63,7 +68,8 @@ class Body {
       if (text_[at_] == '\n') ++line_;
       ++at_;
     }
-    if (at_ >= text_.size()) fail(std::string("the data ends before the ") + what + " (is the file truncated?)");
+    if (at_ >= text_.size())
+      fail(std::string("the data ends before the ") + what + " (is the file truncated?)");
     const std::size_t from = at_;
     while (at_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[at_]))) ++at_;
     return text_.substr(from, at_ - from);
@@ -114,7 +120,8 @@ class Body {
 }  // namespace
 
 TriangleMesh read_ply_text(std::string_view text, const std::string& file) {
-  static_assert(std::endian::native == std::endian::little, "the binary reader assumes a little-endian host");
+  static_assert(std::endian::native == std::endian::little,
+                "the binary reader assumes a little-endian host");
   const PlyHeader h = parse_ply_header(text, file);
   check_ply_header(text, text.size(), file);  // element counts within the bytes
   Body body(text, h, file);
@@ -154,8 +161,8 @@ TriangleMesh read_ply_text(std::string_view text, const std::string& file) {
         // Every entry takes a byte at least (two characters in ASCII): a length beyond that is
         // damage, refused before the loop.
         if (n > body.left())
-          body.fail("a list of " + std::to_string(n) + " entries in " + std::to_string(body.left()) +
-                    " bytes, in " + e.name + " " + std::to_string(i));
+          body.fail("a list of " + std::to_string(n) + " entries in " +
+                    std::to_string(body.left()) + " bytes, in " + e.name + " " + std::to_string(i));
         const bool wanted = face && static_cast<int>(k) == indices;
         if (wanted) corners.clear();
         for (unsigned long long q = 0; q < n; ++q) {
@@ -166,8 +173,8 @@ TriangleMesh read_ply_text(std::string_view text, const std::string& file) {
           const unsigned long long idx = body.count(p.type, "vertex index");
           if (!have_vertices || idx >= mesh.vertices.size())
             throw Error(file, "damaged PLY file: face " + std::to_string(i) + " refers to vertex " +
-                                  std::to_string(idx) + " of " + std::to_string(mesh.vertices.size()) +
-                                  " " + body.where());
+                                  std::to_string(idx) + " of " +
+                                  std::to_string(mesh.vertices.size()) + " " + body.where());
           corners.push_back(static_cast<int>(idx));
         }
         if (wanted)

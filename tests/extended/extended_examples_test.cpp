@@ -36,7 +36,8 @@ TEST_P(ExtendedExamples, ArcsAtRandomDirectionsMatchTheMotionChecker) {
   std::normal_distribution<double> gauss;
   std::vector<Vec3> dirs;
   const int count = ex.directions;
-  for (int k = 0; k < count; ++k) dirs.push_back(Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized());
+  for (int k = 0; k < count; ++k)
+    dirs.push_back(Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized());
   const auto w = ndbg.weights_at(dirs);
   int present = 0;
   for (std::size_t q = 0; q < dirs.size(); ++q) {
@@ -61,8 +62,7 @@ TEST_P(ExtendedExamples, ArcsAtRandomDirectionsMatchTheMotionChecker) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Bundled, ExtendedExamples,
-                         ::testing::Values(Example{"simple.grasp.json", 6}),
-                         [](const auto& p) {
+                         ::testing::Values(Example{"simple.grasp.json", 6}), [](const auto& p) {
                            std::string name = p.param.file;
                            return name.substr(0, name.find('.'));
                          });

@@ -5,11 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <limits>
 #include <functional>
+#include <limits>
 #include <random>
-#include <tuple>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "support/reduced.h"
@@ -40,7 +40,8 @@ struct Weights {
 std::vector<ConvexPiece> four_cubes(const std::vector<int>& part_of) {
   std::vector<ConvexPiece> pieces;
   for (int k = 0; k < 4; ++k)
-    pieces.push_back(box_piece(part_of[static_cast<std::size_t>(k)], {2.0 * k, 0, 0}, {2.0 * k + 1, 1, 1}));
+    pieces.push_back(
+        box_piece(part_of[static_cast<std::size_t>(k)], {2.0 * k, 0, 0}, {2.0 * k + 1, 1, 1}));
   return pieces;
 }
 
@@ -99,7 +100,6 @@ TEST(ExtendedNdbg, TraversalVisitsEveryCellOnceAndEndsAtZero) {
   EXPECT_GE(v - e + f, 2);  // Euler on the sphere: 1 + the number of connected components
 }
 
-
 // ---------------------------------------------------------------------------------------------
 // Random box assemblies against oracles without arrangement code.
 
@@ -129,14 +129,16 @@ BoxAssembly random_boxes(std::mt19937& rng, int k, int n) {
     a.lo.push_back(lo);
     a.hi.push_back(hi);
     // The first n boxes make sure every part has one.
-    a.part.push_back(static_cast<int>(a.part.size()) < n ? static_cast<int>(a.part.size()) : which(rng));
+    a.part.push_back(static_cast<int>(a.part.size()) < n ? static_cast<int>(a.part.size())
+                                                         : which(rng));
   }
   return a;
 }
 
 std::vector<ConvexPiece> pieces_of(const BoxAssembly& a) {
   std::vector<ConvexPiece> pieces;
-  for (std::size_t b = 0; b < a.lo.size(); ++b) pieces.push_back(box_piece(a.part[b], a.lo[b], a.hi[b]));
+  for (std::size_t b = 0; b < a.lo.size(); ++b)
+    pieces.push_back(box_piece(a.part[b], a.lo[b], a.hi[b]));
   return pieces;
 }
 
@@ -158,7 +160,8 @@ bool ray_meets_open_box(const Vec3& d, const Vec3& lo, const Vec3& hi) {
 }
 
 std::vector<std::vector<int>> brute_weights(const BoxAssembly& a, const Vec3& d) {
-  std::vector<std::vector<int>> w(static_cast<std::size_t>(a.parts), std::vector<int>(static_cast<std::size_t>(a.parts), 0));
+  std::vector<std::vector<int>> w(static_cast<std::size_t>(a.parts),
+                                  std::vector<int>(static_cast<std::size_t>(a.parts), 0));
   for (std::size_t p = 0; p < a.lo.size(); ++p)
     for (std::size_t q = 0; q < a.lo.size(); ++q)
       if (a.part[p] != a.part[q] && ray_meets_open_box(d, a.lo[q] - a.hi[p], a.hi[q] - a.lo[p]))
@@ -196,8 +199,10 @@ TEST(ExtendedNdbg, RandomBoxAssembliesMatchTheRayOracleInEveryCell) {
       for (int i = 0; i < n; ++i) {
         for (int j = 0; j < n; ++j) {
           if (i == j) continue;
-          ASSERT_EQ((Weights{ndbg, w[q]}(i, j)), brute[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)])
-              << "sample " << sample << ", direction " << dirs[q].transpose() << ", arc " << i << " -> " << j;
+          ASSERT_EQ((Weights{ndbg, w[q]}(i, j)),
+                    brute[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)])
+              << "sample " << sample << ", direction " << dirs[q].transpose() << ", arc " << i
+              << " -> " << j;
         }
       }
       ++directions;
@@ -205,7 +210,6 @@ TEST(ExtendedNdbg, RandomBoxAssembliesMatchTheRayOracleInEveryCell) {
   }
   EXPECT_GE(directions, test::kReduced ? 1000 : 10000);
 }
-
 
 // ---------------------------------------------------------------------------------------------
 // Two tight parts: the set of separating directions, cell by cell, against the region derived by
@@ -226,8 +230,8 @@ std::vector<ConvexPiece> eroded_boxes(const std::vector<std::tuple<int, Vec3, Ve
 // and a witness direction d of the cell. A face's rounded point may fall outside a narrow face:
 // its witness is the first of the points ever closer to its bounding edge where every arc weight
 // by direct region membership equals the walk's (the cell's DBG, not only its freedom).
-void for_each_cell_of_part0(ExtendedNdbg& ndbg,
-                            const std::function<void(bool, const Vec3&, const ExtendedCell&)>& check) {
+void for_each_cell_of_part0(
+    ExtendedNdbg& ndbg, const std::function<void(bool, const Vec3&, const ExtendedCell&)>& check) {
   ndbg.traverse([&](const ExtendedCell& cell, const BlockingGraph& g) {
     std::vector<int> walk(static_cast<std::size_t>(g.arc_ids()));
     for (int a = 0; a < g.arc_ids(); ++a) walk[static_cast<std::size_t>(a)] = g.weight(a);
@@ -251,17 +255,21 @@ TEST(ExtendedNdbg, ABoxInAnLShapedNotchLeavesThroughAClosedQuarterSphere) {
   // unit box [0, 1]³ in their corner, touching both. By hand: free exactly where d_x ≥ 0 and
   // d_z ≥ 0 (the floor and the wall are half-spaces for it; nothing else is in the way), so the
   // free cells are the open quarter sphere, its two bounding half circles and their endpoints ±y.
-  const std::vector<ConvexPiece> pieces = eroded_boxes({{0, {0, 0, 0}, {1, 1, 1}},
-                                                        {1, {-2, -2, -1}, {4, 4, 0}},
-                                                        {1, {-1, -2, 0}, {0, 4, 3}}});
-  const std::vector<DirectionalConstraint> contacts = {{0, 1, {0, 0, 1}}, {1, 0, {0, 0, -1}},
-                                                       {0, 1, {1, 0, 0}}, {1, 0, {-1, 0, 0}}};
+  const std::vector<ConvexPiece> pieces = eroded_boxes(
+      {{0, {0, 0, 0}, {1, 1, 1}}, {1, {-2, -2, -1}, {4, 4, 0}}, {1, {-1, -2, 0}, {0, 4, 3}}});
+  const std::vector<DirectionalConstraint> contacts = {
+      {0, 1, {0, 0, 1}}, {1, 0, {0, 0, -1}}, {0, 1, {1, 0, 0}}, {1, 0, {-1, 0, 0}}};
   ExtendedNdbg ndbg(2, pieces, contacts);
   int free_faces = 0, free_edges = 0, free_vertices = 0;
   for_each_cell_of_part0(ndbg, [&](bool free, const Vec3& d, const ExtendedCell& cell) {
-    const double x = std::abs(d.x()) < 1e-12 ? 0.0 : d.x(), z = std::abs(d.z()) < 1e-12 ? 0.0 : d.z();
-    EXPECT_EQ(free, x >= 0 && z >= 0) << "cell " << static_cast<int>(cell.kind) << " at " << d.transpose();
-    if (free) (cell.kind == NdbgCellKind::face ? free_faces : cell.kind == NdbgCellKind::edge ? free_edges : free_vertices) += 1;
+    const double x = std::abs(d.x()) < 1e-12 ? 0.0 : d.x(),
+                 z = std::abs(d.z()) < 1e-12 ? 0.0 : d.z();
+    EXPECT_EQ(free, x >= 0 && z >= 0)
+        << "cell " << static_cast<int>(cell.kind) << " at " << d.transpose();
+    if (free)
+      (cell.kind == NdbgCellKind::face   ? free_faces
+       : cell.kind == NdbgCellKind::edge ? free_edges
+                                         : free_vertices) += 1;
   });
   EXPECT_GE(free_faces, 1);
   EXPECT_GE(free_edges, 2);
@@ -283,7 +291,7 @@ TEST(ExtendedNdbg, ABoxInAnLShapedNotchLeavesThroughAClosedQuarterSphere) {
     // The region on the arc's left: its normal points into d_x > 0 or d_z > 0.
     EXPECT_GT(on_x0 ? arc.normal.x() : arc.normal.z(), 0.5);
   }
-  EXPECT_TRUE(ndbg.separates(PartSet::of(2, {0}), {0, 1, 0}));   // along both faces
+  EXPECT_TRUE(ndbg.separates(PartSet::of(2, {0}), {0, 1, 0}));  // along both faces
   EXPECT_TRUE(ndbg.separates(PartSet::of(2, {0}), {1, 0, 1}));
   EXPECT_FALSE(ndbg.separates(PartSet::of(2, {0}), {1, 0, -1e-9}));
 }
@@ -294,16 +302,17 @@ TEST(ExtendedNdbg, ATightSquarePegInASlantedBlindHoleLeavesAlongItsAxisOnly) {
   // peg [0, 1]² × [0, 4], touching the bottom and all four walls; everything turned by a rotation
   // R. By hand: the contacts leave only d ∥ R z with d·R z ≥ 0, and along +R z the peg is free:
   // one free cell, a vertex at R z.
-  const Eigen::Matrix3d r =
-      Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
   const std::vector<ConvexPiece> pieces = eroded_boxes({{0, {0, 0, 0}, {1, 1, 4}},
                                                         {1, {-2, -2, -2}, {3, 3, 0}},
                                                         {1, {-2, -2, 0}, {0, 3, 3}},
                                                         {1, {1, -2, 0}, {3, 3, 3}},
                                                         {1, {0, -2, 0}, {1, 0, 3}},
-                                                        {1, {0, 1, 0}, {1, 3, 3}}}, r);
+                                                        {1, {0, 1, 0}, {1, 3, 3}}},
+                                                       r);
   std::vector<DirectionalConstraint> contacts;
-  for (const Vec3& n : {Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0)}) {
+  for (const Vec3& n :
+       {Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0)}) {
     contacts.push_back({0, 1, r * n});  // the still block's outward normal at the contact
     contacts.push_back({1, 0, -(r * n)});
   }
@@ -322,9 +331,9 @@ TEST(ExtendedNdbg, ATightSquarePegInASlantedBlindHoleLeavesAlongItsAxisOnly) {
   EXPECT_TRUE(regions[0].boundary.empty());
 }
 
-
 // A prism along x over [x0, x1] on a convex polygon of (y, z) points.
-ConvexPiece prism_piece(int part, double x0, double x1, const std::vector<Vec2>& yz, double erosion) {
+ConvexPiece prism_piece(int part, double x0, double x1, const std::vector<Vec2>& yz,
+                        double erosion) {
   TriangleMesh m;
   const int k = static_cast<int>(yz.size());
   for (const double x : {x0, x1})
@@ -370,7 +379,8 @@ TEST(ExtendedNdbg, ADovetailSliderLeavesAlongItsGrooveOnly) {
   });
   EXPECT_EQ(free_other, 0);
   ASSERT_EQ(free_vertices.size(), 2U);
-  std::sort(free_vertices.begin(), free_vertices.end(), [](const Vec3& a, const Vec3& b) { return a.x() < b.x(); });
+  std::sort(free_vertices.begin(), free_vertices.end(),
+            [](const Vec3& a, const Vec3& b) { return a.x() < b.x(); });
   EXPECT_LT((free_vertices[0] - Vec3(-1, 0, 0)).norm(), 1e-12);
   EXPECT_LT((free_vertices[1] - Vec3(1, 0, 0)).norm(), 1e-12);
   const std::vector<SeparatingRegion> regions = ndbg.separating_regions(PartSet::of(2, {0}));

@@ -31,7 +31,8 @@ std::vector<std::array<int, 3>> lattice_directions() {
   for (int x = -3; x <= 3; ++x)
     for (int y = -3; y <= 3; ++y)
       for (int z = -3; z <= 3; ++z)
-        if (std::gcd(std::gcd(std::abs(x), std::abs(y)), std::abs(z)) == 1) out.push_back({x, y, z});
+        if (std::gcd(std::gcd(std::abs(x), std::abs(y)), std::abs(z)) == 1)
+          out.push_back({x, y, z});
   return out;
 }
 
@@ -66,7 +67,8 @@ bool cell_ray_collides(const std::array<int, 3>& delta, const std::array<int, 3>
   return hi_d == 0 || lo_n * hi_d < hi_n * lo_d;
 }
 
-bool separates_by_lattice(const VoxelAssembly& v, std::uint32_t moving, const std::array<int, 3>& d) {
+bool separates_by_lattice(const VoxelAssembly& v, std::uint32_t moving,
+                          const std::array<int, 3>& d) {
   const int cells = static_cast<int>(v.owner.size());
   for (int a = 0; a < cells; ++a) {
     const int pa = v.owner[static_cast<std::size_t>(a)];
@@ -92,7 +94,8 @@ ExtendedNdbg extended_of(const VoxelAssembly& v, double erosion) {
     if (p < 0) continue;
     const auto c = v.cell(i);
     const Vec3 lo(c[0], c[1], c[2]);
-    for (ConvexPiece& e : erode(convex_piece(p, test::make_box("c", lo, lo + Vec3::Ones()).mesh), erosion))
+    for (ConvexPiece& e :
+         erode(convex_piece(p, test::make_box("c", lo, lo + Vec3::Ones()).mesh), erosion))
       pieces.push_back(std::move(e));
     for (int k = 0; k < 3; ++k) {
       std::array<int, 3> n = c;
@@ -173,17 +176,20 @@ TEST(ExtendedVoxels, EveryLatticeSeparableSetIsFoundAndEveryDirectionSeparates) 
 TEST(ExtendedVoxels, TheMotionCheckerAgreesWithEveryReportedDirection) {
   for (int k = 0; k < (test::kReduced ? 3 : 12); ++k) {
     const VoxelAssembly v = sample(k);
-    const auto path = test::write_temp_file("extended-voxels-" + std::to_string(k) + ".obj", test::to_obj(v));
+    const auto path =
+        test::write_temp_file("extended-voxels-" + std::to_string(k) + ".obj", test::to_obj(v));
     const Assembly a = load_assembly(path).assembly;
     std::filesystem::remove(path);
     ASSERT_EQ(static_cast<int>(a.parts.size()), v.parts);
     // The OBJ's objects are "part<i>" in order, the parts of the voxel assembly.
-    for (int i = 0; i < v.parts; ++i) ASSERT_EQ(a.parts[static_cast<std::size_t>(i)].name, "part" + std::to_string(i));
+    for (int i = 0; i < v.parts; ++i)
+      ASSERT_EQ(a.parts[static_cast<std::size_t>(i)].name, "part" + std::to_string(i));
     ExtendedNdbg ndbg = extended_of(v, 5e-7);
     for (const RemovableSet& r : ndbg.removable_sets()) {
       PartSet still = PartSet::all(v.parts);
       r.moving.for_each([&](int i) { still.erase(i); });
-      const auto check = test::check_separation(a, r.moving, still, Motion::translation(r.direction));
+      const auto check =
+          test::check_separation(a, r.moving, still, Motion::translation(r.direction));
       EXPECT_TRUE(check.ok) << "assembly " << k << ", set " << mask(r.moving) << " along "
                             << r.direction.transpose() << ": " << check.failure;
     }

@@ -79,9 +79,10 @@ TEST(PlyReader, AsciiAndBothBinaryEncodingsGiveTheSameMesh) {
 TEST(PlyReader, SignedAndUnsignedFieldsOfEverySize) {
   // A vertex of int8, uint16, int32 coordinates (−3, 65535, −70000) and a face listing it thrice
   // with uint8 indices: a degenerate triangle, kept (mesh repair judges it later).
-  std::string s = "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty char x\n"
-                  "property ushort y\nproperty int z\nelement face 1\n"
-                  "property list uchar uchar vertex_index\nend_header\n";
+  std::string s =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty char x\n"
+      "property ushort y\nproperty int z\nelement face 1\n"
+      "property list uchar uchar vertex_index\nend_header\n";
   put<std::int8_t>(s, -3, false);
   put<std::uint16_t>(s, 65535, false);
   put<std::int32_t>(s, -70000, false);
@@ -96,8 +97,9 @@ TEST(PlyReader, SignedAndUnsignedFieldsOfEverySize) {
 TEST(PlyReader, DamageIsAnErrorNamingWhere) {
   std::string bad_index = kAscii;
   bad_index.replace(bad_index.find("4 0 1 2 3"), 9, "4 0 1 2 9");
-  EXPECT_NE(message(bad_index).find("m.ply: damaged PLY file: face 0 refers to vertex 9 of 4 on line 20"),
-            std::string::npos)
+  EXPECT_NE(
+      message(bad_index).find("m.ply: damaged PLY file: face 0 refers to vertex 9 of 4 on line 20"),
+      std::string::npos)
       << message(bad_index);
   std::string word = kAscii;
   word.replace(word.find("1 1 0 0.5"), 9, "1 one 0 0.5");
@@ -105,23 +107,27 @@ TEST(PlyReader, DamageIsAnErrorNamingWhere) {
       << message(word);
   std::string nan = kAscii;
   nan.replace(nan.find("1 1 0 0.5"), 9, "1 inf 0 0.5");
-  EXPECT_NE(message(nan).find("vertex 2 has a coordinate that is not a finite number"), std::string::npos)
+  EXPECT_NE(message(nan).find("vertex 2 has a coordinate that is not a finite number"),
+            std::string::npos)
       << message(nan);
   std::string cut = binary(false);
   cut.resize(cut.size() - 9);  // into the face's indices
-  EXPECT_NE(message(cut).find("the data ends before the vertex index (is the file truncated?) at byte"),
-            std::string::npos)
+  EXPECT_NE(
+      message(cut).find("the data ends before the vertex index (is the file truncated?) at byte"),
+      std::string::npos)
       << message(cut);
   std::string long_list = binary(false);
   long_list[long_list.size() - 8 - 16 - 1] = static_cast<char>(200);  // the face's length byte
-  EXPECT_NE(message(long_list).find("a list of 200 entries in 24 bytes, in face 0"), std::string::npos)
+  EXPECT_NE(message(long_list).find("a list of 200 entries in 24 bytes, in face 0"),
+            std::string::npos)
       << message(long_list);
   // The fuzzer's hangs of Assimp's reader (tests/data/damaged/cube-face-list-*-hang.ply): a face
   // list of 35 digits' length.
   std::string huge = kAscii;
   huge.replace(huge.find("4 0 1 2 3"), 1, "42222222222222222222222222222222222");
-  EXPECT_NE(message(huge).find("the list length '422222222222222222222222…' is not a count on line 20"),
-            std::string::npos)
+  EXPECT_NE(
+      message(huge).find("the list length '422222222222222222222222…' is not a count on line 20"),
+      std::string::npos)
       << message(huge);
   std::string many = kAscii;
   many.replace(many.find("4 0 1 2 3"), 1, "4000");

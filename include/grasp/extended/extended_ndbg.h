@@ -179,8 +179,8 @@ class ExtendedNdbg {
  private:
   int parts_ = 0;
   std::vector<std::pair<int, int>> arcs_;
-  std::vector<std::vector<int>> arc_of_;       // [i][j] → arc id or −1
-  std::vector<std::vector<int>> regions_of_;   // per arc, its region ids
+  std::vector<std::vector<int>> arc_of_;      // [i][j] → arc id or −1
+  std::vector<std::vector<int>> regions_of_;  // per arc, its region ids
   std::unique_ptr<detail::SphereArrangement> sphere_;
   ExtendedNdbgStats stats_;
 };

@@ -34,7 +34,7 @@ struct SphereRegion {
 
 struct SphereStats {
   std::int64_t regions = 0, cones = 0, halves = 0, wholes = 0;
-  std::int64_t flat = 0;  // cones with an empty interior (generators on a plane through 0)
+  std::int64_t flat = 0;           // cones with an empty interior (generators on a plane through 0)
   std::int64_t boundary_arcs = 0;  // curves inserted (a hemisphere's circle counts once)
   std::int64_t vertices = 0, edges = 0, faces = 0;
   std::int64_t crossings = 0;  // arc-weight updates by the crossing rules in the traversal
@@ -82,7 +82,8 @@ class SphereArrangement {
   std::vector<std::vector<int>> weights_at(BlockingGraph& g, const std::vector<Vec3>& directions);
 
   // The kind and identity (SphereCell::id) of the cell holding each direction.
-  std::vector<std::pair<SphereCellKind, std::uintptr_t>> locate_cells(const std::vector<Vec3>& directions);
+  std::vector<std::pair<SphereCellKind, std::uintptr_t>> locate_cells(
+      const std::vector<Vec3>& directions);
 
   // Whether d lies in region r's open interior, exactly for the double vector d.
   [[nodiscard]] bool contains(int region, const Vec3& d) const;
@@ -92,8 +93,9 @@ class SphereArrangement {
   void set_boundaries(bool on) { boundaries_ = on; }
 
  private:
-  bool walk(BlockingGraph& g,
-            const std::function<bool(const SphereCell&, const void* key, const BlockingGraph&)>& visit);
+  bool walk(
+      BlockingGraph& g,
+      const std::function<bool(const SphereCell&, const void* key, const BlockingGraph&)>& visit);
   struct Impl;
   std::unique_ptr<Impl> impl_;
   bool boundaries_ = false;

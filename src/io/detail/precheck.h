@@ -27,7 +27,7 @@ void check_ply_header(std::string_view start, std::uintmax_t file_size, const st
 
 // A PLY header's structure, for our PLY reader (io/ply_reader.cpp) and the checks above.
 struct PlyType {
-  int size = 0;    // bytes
+  int size = 0;     // bytes
   char kind = '?';  // 'i' signed, 'u' unsigned integer, 'f' floating point
 };
 [[nodiscard]] PlyType ply_type(std::string_view name);  // {0, '?'} for an unknown name
@@ -53,7 +53,6 @@ struct PlyHeader {
 // Throws grasp::Error(file, ...) naming the line of any damage (check_ply_header's rules for the
 // header's lines).
 [[nodiscard]] PlyHeader parse_ply_header(std::string_view start, const std::string& file);
-
 
 // A GLB file's header and chunk lengths, checked before Assimp reads the file: Assimp allocates
 // what a chunk's length claims (a 628-byte file claiming a 3 GB JSON chunk took 3 GB and 32 s).
