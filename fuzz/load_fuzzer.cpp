@@ -39,6 +39,7 @@
 
 #include "grasp/io/load.h"
 #include "grasp/model/error.h"
+#include "io/detail/isolation.h"
 #include "io/detail/serialise.h"
 
 #ifndef GRASP_FUZZ_SUFFIX
@@ -91,16 +92,7 @@ void reply(int fd, char type, const std::string& payload) {
 }
 
 [[noreturn, maybe_unused]] void worker_loop(int requests, int replies, const std::filesystem::path& input) {
-  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-  for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
-  const rlimit no_core{0, 0};
-  ::setrlimit(RLIMIT_CORE, &no_core);
-  const int null = ::open("/dev/null", O_WRONLY);
-  if (null >= 0) {
-    ::dup2(null, STDOUT_FILENO);
-    ::dup2(null, STDERR_FILENO);
-    ::close(null);
-  }
+  grasp::detail::prepare_isolated_process();
   const grasp::LoadOptions options = fuzz_options();  // isolation off: this process is the isolation
   for (;;) {
     char go = 0;

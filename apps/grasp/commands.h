@@ -5,6 +5,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -158,6 +159,21 @@ void add_sequences_command(CLI::App& app, SequencesArgs& args);
 [[nodiscard]] int run_plan(const PlanArgs& args, const Console& console);
 [[nodiscard]] int run_render(const RenderArgs& args, const Console& console);
 [[nodiscard]] int run_sequences(const SequencesArgs& args, const Console& console);
+
+// A command's --json output: the file opened at once (before the long computation, so that an
+// unwritable name is found first), or standard output for "-". UsageError for an empty name.
+class JsonOutput {
+ public:
+  explicit JsonOutput(const std::optional<std::string>& json);
+  [[nodiscard]] bool wanted() const { return name_.has_value(); }
+  [[nodiscard]] bool to_stdout() const { return name_ && *name_ == "-"; }
+  // Writes the text (and closes the file); grasp::Error when the write fails.
+  void write(const std::string& text);
+
+ private:
+  std::optional<std::string> name_;
+  std::ofstream file_;
+};
 
 // Loads the assembly with a progress line and prints the loader's warnings.
 [[nodiscard]] LoadResult load_with_progress(const InputArgs& input, const Console& console);

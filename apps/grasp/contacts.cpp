@@ -37,15 +37,8 @@ void add_contacts_command(CLI::App& app, ContactsArgs& args) {
 int run_contacts(const ContactsArgs& args, const Console& console) {
   // Option values are checked before the (possibly long) load.
   ContactOptions options = contact_options(args.contact);
-  if (args.json && args.json->empty()) throw UsageError("--json needs a file name or '-'");
-
   // An unwritable output file is found before the (possibly long) computation, not after it.
-  const bool json_to_stdout = args.json && *args.json == "-";
-  std::ofstream json_file;
-  if (args.json && !json_to_stdout) {
-    json_file.open(*args.json, std::ios::binary | std::ios::trunc);
-    if (!json_file) throw Error(*args.json, "cannot open the JSON output file for writing");
-  }
+  JsonOutput json(args.json);
 
   if (args.dot && (args.dot->empty() || *args.dot == "-"))
     throw UsageError("--dot needs a file name");
@@ -108,17 +101,8 @@ int run_contacts(const ContactsArgs& args, const Console& console) {
     html_file.close();
     if (!html_file) throw Error(*args.html, "cannot write the html output");
   }
-  if (args.json) {
-    const std::string text = dump_json(connection_graph_json(assembly, graph));
-    if (json_to_stdout) {
-      std::cout << text << std::flush;
-    } else {
-      json_file << text;
-      json_file.close();
-      if (!json_file) throw Error(*args.json, "cannot write the JSON output");
-    }
-  }
-  if (json_to_stdout) {
+  if (json.wanted()) json.write(dump_json(connection_graph_json(assembly, graph)));
+  if (json.to_stdout()) {
     if (!console.quiet()) {
       std::ostringstream words;
       write_connection_graph_text(words, assembly, graph);

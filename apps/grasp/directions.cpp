@@ -87,13 +87,8 @@ void add_directions_command(CLI::App& app, DirectionsArgs& args) {
 
 int run_directions(const DirectionsArgs& args, const Console& console) {
   ContactOptions options = contact_options(args.contact);
-  if (args.json && args.json->empty()) throw UsageError("--json needs a file name or '-'");
-  const bool json_to_stdout = args.json && *args.json == "-";
-  std::ofstream json_file;
-  if (args.json && !json_to_stdout) {
-    json_file.open(*args.json, std::ios::binary | std::ios::trunc);
-    if (!json_file) throw Error(*args.json, "cannot open the JSON output file for writing");
-  }
+  // An unwritable output file is found before the (possibly long) computation, not after it.
+  JsonOutput json(args.json);
   const LoadResult loaded = load_with_progress(args.input, console);
   const Assembly& a = loaded.assembly;
   const int n = static_cast<int>(a.parts.size());
@@ -172,17 +167,8 @@ int run_directions(const DirectionsArgs& args, const Console& console) {
     }
     if (regions.size() > 12) w << "  and " << regions.size() - 12 << " more\n";
   }
-  if (args.json) {
-    const std::string text = j.dump(2) + "\n";
-    if (json_to_stdout) {
-      std::cout << text << std::flush;
-    } else {
-      json_file << text;
-      json_file.close();
-      if (!json_file) throw Error(*args.json, "cannot write the JSON output");
-    }
-  }
-  if (json_to_stdout) {
+  json.write(j.dump(2) + "\n");
+  if (json.to_stdout()) {
     if (!console.quiet()) std::cerr << w.str() << std::flush;
   } else {
     std::cout << w.str() << std::flush;

@@ -200,4 +200,23 @@ HtmlInputs html_inputs(const InputArgs& input) {
   return {input.file, input.command_line, std::string("grasp ") + GRASP_VERSION};
 }
 
+JsonOutput::JsonOutput(const std::optional<std::string>& json) : name_(json) {
+  if (name_ && name_->empty()) throw UsageError("--json needs a file name or '-'");
+  if (name_ && !to_stdout()) {
+    file_.open(*name_, std::ios::binary | std::ios::trunc);
+    if (!file_) throw Error(*name_, "cannot open the JSON output file for writing");
+  }
+}
+
+void JsonOutput::write(const std::string& text) {
+  if (!name_) return;
+  if (to_stdout()) {
+    std::cout << text << std::flush;
+    return;
+  }
+  file_ << text;
+  file_.close();
+  if (!file_) throw Error(*name_, "cannot write the JSON output");
+}
+
 }  // namespace grasp::cli

@@ -20,6 +20,7 @@
 
 #include "grasp/io/load.h"
 #include "grasp/model/error.h"
+#include "io/detail/isolation.h"
 #include "io/detail/readers.h"
 #include "io/detail/serialise.h"
 
@@ -62,8 +63,9 @@ void send(int fd, Frame type, const std::string& payload) {
   write_all(fd, payload.data(), payload.size());
 }
 
-[[noreturn]] void run_child(int fd, const std::filesystem::path& path, const LoadOptions& options,
-                            std::size_t memory_bytes) {
+}  // namespace
+
+void prepare_isolated_process() {
   // The child dies with its parent, and prints nothing: what the readers print is noise to the
   // user, and standard output may be the user's JSON.
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -78,6 +80,13 @@ void send(int fd, Frame type, const std::string& payload) {
     ::dup2(null, STDERR_FILENO);
     ::close(null);
   }
+}
+
+namespace {
+
+[[noreturn]] void run_child(int fd, const std::filesystem::path& path, const LoadOptions& options,
+                            std::size_t memory_bytes) {
+  prepare_isolated_process();
 #ifndef GRASP_ASAN
   // (AddressSanitizer reserves terabytes of address space: no limit can be set under it.)
   // Without --max-memory, the machine's physical memory: a reader that believes a damaged count
