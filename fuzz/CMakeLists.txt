@@ -58,4 +58,14 @@ if(GRASP_BUILD_TESTS)
       FIXTURES_REQUIRED fuzz_seeds LABELS fuzz TIMEOUT 300
       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1:handle_abort=1")
   endforeach()
+  # A worker that cannot run (here: a program that does not exist) dies on every input; the
+  # fuzzer must say so and fail, not pass every input as contained (or die of SIGPIPE).
+  add_test(NAME fuzz.broken_worker
+           COMMAND grasp_fuzz_step ${seeds}/step -runs=400 -timeout=5 -max_len=65536
+                   -artifact_prefix=${CMAKE_BINARY_DIR}/fuzz-findings/)
+  set_tests_properties(fuzz.broken_worker PROPERTIES
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz-findings
+    FIXTURES_REQUIRED fuzz_seeds LABELS fuzz TIMEOUT 120
+    ENVIRONMENT "GRASP_FUZZ_WORKER_PROGRAM=/nonexistent/grasp_fuzz_worker;ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1:handle_abort=1"
+    PASS_REGULAR_EXPRESSION "the worker died on 200 inputs in a row: it is broken")
 endif()

@@ -175,8 +175,13 @@ class Worker {
   void start() {
     int req[2], rep[2];
     if (::pipe2(req, O_CLOEXEC) != 0 || ::pipe2(rep, O_CLOEXEC) != 0) std::abort();
-    // The worker program sits next to this one.
+    // A worker gone before it read a request makes the write fail with EPIPE, handled below, not
+    // a SIGPIPE that ends the fuzzer.
+    ::signal(SIGPIPE, SIG_IGN);
+    // The worker program sits next to this one (GRASP_FUZZ_WORKER_PROGRAM overrides it: the test
+    // of a broken worker).
     static const std::string worker = [] {
+      if (const char* given = std::getenv("GRASP_FUZZ_WORKER_PROGRAM")) return std::string(given);
       std::error_code ec;
       const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
       std::string name = "grasp_fuzz_worker_";
@@ -252,7 +257,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const bool isolated = !grasp::isolated_reader_name(input_path()).empty();
   if (isolated) {
     static Worker worker;
-    if (!worker.load()) keep_contained(data, size);
+    // A worker that dies on every input is broken, not fed bad files (its pipes, its program):
+    // a finding, or every input would pass as contained. The readers' real crash rates are
+    // about one input in ten at worst.
+    static int deaths_in_a_row = 0;
+    if (worker.load()) {
+      deaths_in_a_row = 0;
+    } else {
+      keep_contained(data, size);
+      if (++deaths_in_a_row >= 200) {
+        std::fprintf(stderr, "fuzz: the worker died on 200 inputs in a row: it is broken\n");
+        std::abort();
+      }
+    }
     return 0;
   }
   const grasp::LoadOptions options = fuzz_options();
