@@ -13,6 +13,7 @@
 
 #include "commands.h"
 #include "grasp/contact/connection_graph.h"
+#include "grasp/contact/interference.h"
 #include "grasp/extended/extended_ndbg.h"
 #include "grasp/model/error.h"
 
@@ -107,6 +108,25 @@ int run_directions(const DirectionsArgs& args, const Console& console) {
     Progress progress(console);
     options.progress = [&progress](double f) { progress.update("contacts", f); };
     graph = complete_assembly(a, options);
+  }
+  // Parts that interpenetrate collide along every direction: say so by name, or "cannot leave"
+  // would read as a fact of the design.
+  std::vector<Interference> found;
+  {
+    Progress progress(console);
+    options.progress = [&progress](double f) { progress.update("interference", f); };
+    found = unexplained_interferences(a, graph, find_interferences(a, options));
+    options.progress = nullptr;
+  }
+  for (const Interference& i : found) {
+    if (!(moving.contains(i.a) && still.contains(i.b)) &&
+        !(moving.contains(i.b) && still.contains(i.a)))
+      continue;
+    console.warning("parts '" + a.parts[static_cast<std::size_t>(i.a)].name + "' and '" +
+                    a.parts[static_cast<std::size_t>(i.b)].name + "' interpenetrate by about " +
+                    short_number(i.depth) + " (more than the tolerance " +
+                    short_number(graph.tolerance) +
+                    "): they block each other along every direction");
   }
   PartSet node = moving;
   still.for_each([&](int i) { node.insert(i); });

@@ -1336,6 +1336,17 @@ TEST(CliDirections, ThePinLeavesAlongItsHoleOnlyAndThePlateThroughTheUpperHalf) 
   EXPECT_NE(words.out.find("along -z exactly"), std::string::npos) << words.out;
 }
 
+// tests/data/cli/tight-peg.grasp.json: a peg drawn 0.2 wider than its blind hole (a press fit
+// drawn with overlap). The two interpenetrate: no direction separates them, and the warning
+// names both, so that the answer is not read as the design's.
+TEST(CliDirections, InterpenetratingPartsAreNamed) {
+  const RunResult r = run_cli({"directions", cli_data("tight-peg.grasp.json"), "--moving", "peg"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("peg cannot leave block by any single translation"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("parts 'block' and 'peg' interpenetrate by about"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("they block each other along every direction"), std::string::npos) << r.err;
+}
+
 TEST(CliDirections, BadUse) {
   const std::string file = (fs::path(GRASP_TEST_DATA_DIR) / "cli" / "square-pin.grasp.json").string();
   expect_bad_input(run_cli({"directions", file, "--moving", "wheel"}), {"no part 'wheel'", "'pin'"});
